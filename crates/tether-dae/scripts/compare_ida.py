@@ -3,7 +3,11 @@
 tether-dae's BDF (same tolerances, same output times, same reference values).
 
 Requires `pip install scikit-sundae` (Python bindings of SUNDIALS IDA, dense linear solver).
-Run: python3 crates/tether-dae/scripts/compare_ida.py
+Run: python3 crates/tether-dae/scripts/compare_ida.py [--write]
+With --write it also regenerates crates/tether-dae/tests/data/ida_counts.txt, the committed
+counts that tests/bdf_stiff.rs holds tether-dae's default BDF to (f_evals and jac_evals no
+larger than IDA's on every row; FD rows count IDA's nfev + n * njev, the residuals of its
+difference quotients included, as tether-dae's f_evals does).
 
 Problems (IVP test set, Mazzia & Magherini 2008): VDPOL (eps = 1e-6, t in [0, 2], 200 outputs)
 and ROBER (t in [0, 1e11]) as an ODE written as F = y' - f and as the index-1 DAE
@@ -17,8 +21,12 @@ driver printing every step's t, h, order and counts). Its VDPOL counts equal the
 its ROBER counts differ from this script's by a few percent (cause not found: same
 tolerances, tspan, Jacobian and dense solver as far as scikit-sundae's source shows).
 """
+import sys
+
 import numpy as np
 from sksundae.ida import IDA
+
+from count_table import write_counts
 
 VDPOL_REF = np.array([1.706167732170483, -0.8928097010247975])
 ROBER_REF = np.array([0.2083340149701255e-07, 0.8333360770334713e-13, 0.9999999791665050])
@@ -68,7 +76,10 @@ def rober_dae_jac(t, y, yp, res, cj, jj):
     ]
 
 
-def run(name, res, jac, tspan, y0, yp0, ref, rtol, atol, alg=None):
+ROWS = []
+
+
+def run(name, key, res, jac, tspan, y0, yp0, ref, rtol, atol, alg=None):
     opts = dict(rtol=rtol, atol=atol, max_num_steps=10**6)
     if jac is not None:
         opts["jacfn"] = jac
@@ -79,24 +90,33 @@ def run(name, res, jac, tspan, y0, yp0, ref, rtol, atol, alg=None):
     atol_v = np.broadcast_to(np.asarray(atol, dtype=float), y.shape)
     err = np.max(np.abs(y - ref) / (atol_v + rtol * np.abs(ref)))
     print(f"{name:45s} err/tol = {err:7.3f}  nfev = {out.nfev:6d}  njev = {out.njev:5d}  ok={out.success}")
+    f_total = out.nfev + (0 if jac is not None else len(y0) * out.njev)
+    ROWS.append((key.replace("e-0", "e-"), f_total, out.njev, err))
 
 
 def main():
     t_vdpol = np.concatenate([[0.0], 0.01 * np.arange(1, 201)])
     for rtol, jac in [(1e-6, vdpol_jac), (1e-8, vdpol_jac), (1e-6, None)]:
-        run(f"VDPOL rtol={rtol:g} analytic_jac={jac is not None}", vdpol_res, jac, t_vdpol,
+        key = f"vdpol_{rtol:g}_{'analytic' if jac is not None else 'fd'}"
+        run(f"VDPOL rtol={rtol:g} analytic_jac={jac is not None}", key, vdpol_res, jac, t_vdpol,
             [2.0, 0.0], [0.0, -2.0 / EPS], VDPOL_REF, rtol, rtol)
     t_rober = np.array([0.0, 0.4, 40.0, 4e5, 4e10, 1e11])
     for rtol, jac in [(1e-6, rober_ode_jac), (1e-8, rober_ode_jac), (1e-6, None)]:
         atol = [1e-6 * rtol, 1e-10 * rtol, 1e-6 * rtol]
-        run(f"ROBER ODE rtol={rtol:g} analytic_jac={jac is not None}", rober_ode_res, jac,
+        key = f"rober_ode_{rtol:g}_{'analytic' if jac is not None else 'fd'}"
+        run(f"ROBER ODE rtol={rtol:g} analytic_jac={jac is not None}", key, rober_ode_res, jac,
             t_rober, [1.0, 0.0, 0.0], [-0.04, 0.04, 0.0], ROBER_REF, rtol, atol)
     for rtol, alg in [(1e-6, None), (1e-8, None), (1e-6, [2])]:
         atol = [1e-6 * rtol, 1e-10 * rtol, 1e-6 * rtol]
-        run(f"ROBER DAE rtol={rtol:g} suppress_alg={alg is not None}", rober_dae_res,
+        key = f"rober_dae_{rtol:g}_{'suppress' if alg is not None else 'all'}"
+        run(f"ROBER DAE rtol={rtol:g} suppress_alg={alg is not None}", key, rober_dae_res,
             rober_dae_jac, t_rober, [1.0, 0.0, 0.0], [-0.04, 0.04, 0.0], ROBER_REF, rtol, atol,
             alg)
-
+    if "--write" in sys.argv:
+        import sksundae
+        write_counts("ida_counts.txt", f"SUNDIALS IDA (scikit-sundae {sksundae.__version__}, "
+                     "dense), written by scripts/compare_ida.py --write",
+                     "incl. FD residuals", ROWS)
 
 if __name__ == "__main__":
     main()

@@ -12,7 +12,8 @@
 //! ([`OdeSystem::jacobian`]) when [`OdeSystem::has_jacobian`], else a forward-difference
 //! Jacobian ([`crate::fd::FdJacobian::ode_jacobian`], `n` extra `f` evaluations). For a
 //! state-dependent `M` the term `∂(M y')/∂y` is left out of the iteration matrix (a modified
-//! Newton iteration still converges, more slowly). `y'_0 = M⁻¹ f(t0, y0)` is computed by LU;
+//! Newton iteration still converges, more slowly). `∂f/∂y` is stored: a new `c_j` re-forms and
+//! re-factorises `c_j M − ∂f/∂y` without calling the problem ([`crate::JacobianReuse`]). `y'_0 = M⁻¹ f(t0, y0)` is computed by LU;
 //! with a singular `M` (a DAE in mass-matrix form) pass a consistent `y'_0` to
 //! [`Bdf::solve_with_derivative`].
 //!
@@ -162,7 +163,17 @@ impl<P: OdeSystem + ?Sized> Corrector for OdeCorrector<'_, P> {
                 )
                 .map_err(SetupFailure::Fatal)?;
         }
-        let n = y.len();
+        self.refactor(cj, stats)
+    }
+
+    fn can_refactor(&self) -> bool {
+        true
+    }
+
+    /// `c_j M − J` from the stored `J` (and the mass matrix of the last evaluation).
+    fn refactor(&mut self, cj: f64, stats: &mut SolverStats) -> Result<(), SetupFailure> {
+        let lin = &mut *self.lin;
+        let n = lin.f.len();
         let with_mass = self.problem.has_mass_matrix();
         let mut a = lin.lu.matrix_mut();
         for j in 0..n {

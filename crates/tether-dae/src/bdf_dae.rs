@@ -12,7 +12,9 @@
 //! J = ∂F/∂y + c_j ∂F/∂y'      (n × n)
 //! ```
 //!
-//! from [`ImplicitDae::iteration_matrix`] when the problem has it, else by finite differences
+//! formed from [`ImplicitDae::jacobian_parts`] when the problem has them (the parts are stored,
+//! and a new `c_j` only re-forms and re-factorises the matrix: [`crate::JacobianReuse`]), else
+//! from [`ImplicitDae::iteration_matrix`], else by finite differences
 //! ([`crate::fd::FdJacobian::dae_iteration_matrix`], IDA's increments), factorised by LU with
 //! partial pivoting (faer, preallocated). The step loop, error test, order selection, Jacobian
 //! reuse and projection hook are described in `bdf_core::engine` (source); the defaults in
@@ -39,6 +41,8 @@
 // `DaeError` carries the solver statistics by design (crate::error), hence its size.
 #![allow(clippy::result_large_err)]
 
+use faer::Mat;
+
 use crate::bdf_core::corrector::{Corrector, SetupFailure};
 use crate::bdf_core::dense::DenseLu;
 use crate::bdf_core::engine::Engine;
@@ -52,6 +56,9 @@ struct DaeLinear {
     lu: DenseLu,
     res: Vec<f64>,
     fd: FdJacobian,
+    /// `∂F/∂y`, `∂F/∂y'` of the last evaluation (problems with [`ImplicitDae::jacobian_parts`]).
+    dfdy: Mat<f64>,
+    dfdyp: Mat<f64>,
 }
 
 impl DaeLinear {
@@ -60,6 +67,8 @@ impl DaeLinear {
             lu: DenseLu::new(n),
             res: vec![0.0; n],
             fd: FdJacobian::new(n),
+            dfdy: Mat::zeros(n, n),
+            dfdyp: Mat::zeros(n, n),
         }
     }
 }
@@ -125,6 +134,26 @@ impl<D: ImplicitDae + ?Sized> Corrector for DaeCorrector<'_, D> {
         stats: &mut SolverStats,
     ) -> Result<(), SetupFailure> {
         let lin = &mut *self.lin;
+        if self.dae.has_jacobian_parts() {
+            stats.jac_evals += 1;
+            lin.dfdy.fill(0.0);
+            lin.dfdyp.fill(0.0);
+            if let Err(e) = self
+                .dae
+                .jacobian_parts(t, y, yp, lin.dfdy.as_mut(), lin.dfdyp.as_mut())
+            {
+                return Err(SetupFailure::Fatal(DaeError::Callback {
+                    callback: "jacobian_parts",
+                    t,
+                    message: e.message,
+                    stats: *stats,
+                }));
+            }
+            check_matrix(lin.dfdy.as_ref(), "jacobian_parts", t, h, stats)
+                .and_then(|()| check_matrix(lin.dfdyp.as_ref(), "jacobian_parts", t, h, stats))
+                .map_err(SetupFailure::Fatal)?;
+            return self.refactor(cj, stats);
+        }
         if self.dae.has_iteration_matrix() {
             stats.jac_evals += 1;
             if let Err(e) = self.dae.iteration_matrix(t, y, yp, cj, lin.lu.matrix_mut()) {
@@ -153,6 +182,26 @@ impl<D: ImplicitDae + ?Sized> Corrector for DaeCorrector<'_, D> {
                     stats,
                 )
                 .map_err(SetupFailure::Fatal)?;
+        }
+        stats.factorizations += 1;
+        lin.lu
+            .factor()
+            .map_err(|pivot| SetupFailure::Singular { pivot })
+    }
+
+    fn can_refactor(&self) -> bool {
+        self.dae.has_jacobian_parts()
+    }
+
+    /// `∂F/∂y + c_j ∂F/∂y'` from the stored parts.
+    fn refactor(&mut self, cj: f64, stats: &mut SolverStats) -> Result<(), SetupFailure> {
+        let lin = &mut *self.lin;
+        let n = lin.res.len();
+        let mut a = lin.lu.matrix_mut();
+        for j in 0..n {
+            for i in 0..n {
+                a[(i, j)] = lin.dfdy[(i, j)] + cj * lin.dfdyp[(i, j)];
+            }
         }
         stats.factorizations += 1;
         lin.lu

@@ -16,7 +16,8 @@
 //! [`rk4`] (fixed step), [`dopri5`] (Dormand–Prince 5(4), dense output), [`abm`]
 //! (Adams–Bashforth–Moulton PECE, variable step and order ≤ 12), [`Bdf`] / [`BdfDae`] (BDF 1–5 in
 //! the fixed-leading-coefficient form of DASSL/IDA, for ODEs with optional mass matrix and for
-//! implicit DAEs; scaled weights for index-2/3 variables), [`Odassl`] (overdetermined BDF,
+//! implicit DAEs; scaled weights for index-2/3 variables; a stored Jacobian re-factorised for new
+//! step sizes, [`JacobianReuse`], or IDA's rule), [`Odassl`] (overdetermined BDF,
 //! constraints exact at every step, optional projection of the dense output). Reference problems
 //! with their sources in [`problems`]; mechanical formulations (index 3, index 1 ± Baumgarte,
 //! projection, GGL, ODASSL, consistent initialisation) in [`mechanical`].
@@ -45,7 +46,7 @@ mod solution;
 mod stats;
 
 pub use bdf::Bdf;
-pub use bdf_core::options::BdfOptions;
+pub use bdf_core::options::{BdfOptions, JacobianReuse};
 pub use bdf_dae::BdfDae;
 pub use error::{DaeError, SolveFailure, SolveResult};
 pub use odassl::{Odassl, OdasslOptions, OverdeterminedDae};

@@ -94,6 +94,28 @@ pub trait ImplicitDae {
         Err(EvalError::new("no analytic iteration matrix provided"))
     }
 
+    /// Whether [`ImplicitDae::jacobian_parts`] is implemented. With it, [`crate::BdfDae`] stores
+    /// the two parts and re-forms `∂F/∂y + c_j ∂F/∂y'` for a new `c_j` without calling the
+    /// problem again ([`crate::JacobianReuse::Stored`]); without it, every change of `c_j`
+    /// beyond 25 % costs an evaluation of [`ImplicitDae::iteration_matrix`].
+    fn has_jacobian_parts(&self) -> bool {
+        false
+    }
+
+    /// Writes `∂F/∂y` into `dfdy` and `∂F/∂y'` into `dfdyp` (both n × n, zeroed by the
+    /// caller). Only called when [`ImplicitDae::has_jacobian_parts`]; takes precedence over
+    /// [`ImplicitDae::iteration_matrix`].
+    fn jacobian_parts(
+        &mut self,
+        _t: f64,
+        _y: &[f64],
+        _yp: &[f64],
+        _dfdy: MatMut<'_, f64>,
+        _dfdyp: MatMut<'_, f64>,
+    ) -> EvalResult {
+        Err(EvalError::new("no Jacobian parts provided"))
+    }
+
     /// Writes the kind of every component into `kinds` (length `n`). Default: all differential.
     fn variable_kinds(&self, kinds: &mut [VariableKind]) {
         kinds.fill(VariableKind::Differential);

@@ -13,21 +13,10 @@
 
 use tether_dae::problems::robertson::{RobertsonDae, RobertsonOde, REFERENCE_T1E11, Y0};
 use tether_dae::problems::van_der_pol::{VanDerPolScaled, VDPOL_EPS, VDPOL_REFERENCE_T2, VDPOL_Y0};
-use tether_dae::{Bdf, BdfDae, BdfOptions, EvalResult, NoProjection, OdeSystem, Solution};
+use tether_dae::problems::WithoutJacobian;
+use tether_dae::{Bdf, BdfDae, BdfOptions, JacobianReuse, NoProjection, OdeSystem, Solution};
 
 const BOUND: f64 = 50.0;
-
-/// An ODE with its analytic Jacobian hidden, so that the solver uses finite differences.
-struct WithoutJacobian<P>(P);
-
-impl<P: OdeSystem> OdeSystem for WithoutJacobian<P> {
-    fn dim(&self) -> usize {
-        self.0.dim()
-    }
-    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> EvalResult {
-        self.0.rhs(t, y, dy)
-    }
-}
 
 /// Solves from `t = 0` with the analytic Jacobian or with finite differences.
 fn solve_ode<P: OdeSystem>(
@@ -57,6 +46,53 @@ fn mixed_error(y: &[f64], reference: &[f64], rtol: f64, atol: &[f64]) -> f64 {
         .zip(atol)
         .map(|((y, r), a)| (y - r).abs() / (a + rtol * r.abs()))
         .fold(0.0, f64::max)
+}
+
+/// The reference code's `(f_evals, jac_evals)` on the row `key` of a committed count table:
+/// `tests/data/ida_counts.txt` (SUNDIALS IDA, `scripts/compare_ida.py --write`) or
+/// `tests/data/lsode_counts.txt` (ODEPACK LSODE, `scripts/compare_lsode.py --write`, ODE rows
+/// only).
+fn reference_counts(table: &str, key: &str) -> Option<(usize, usize)> {
+    let line = table
+        .lines()
+        .find(|l| l.split_whitespace().next() == Some(key))?;
+    let mut cols = line.split_whitespace().skip(1).map(|c| c.parse().unwrap());
+    Some((cols.next().unwrap(), cols.next().unwrap()))
+}
+
+/// The default BDF ([`JacobianReuse::Stored`]) spends no more residual and Jacobian
+/// evaluations than IDA, and on the ODE rows than LSODE, on the same row.
+fn assert_not_above_reference(key: &str, sol: &Solution) {
+    let s = &sol.stats;
+    let tables = [
+        ("IDA", include_str!("data/ida_counts.txt")),
+        ("LSODE", include_str!("data/lsode_counts.txt")),
+    ];
+    let mut compared = 0;
+    for (code, table) in tables {
+        let Some((f_ref, j_ref)) = reference_counts(table, key) else {
+            continue;
+        };
+        compared += 1;
+        println!(
+            "{key}: f_evals {} vs {code} {f_ref} ({:.2}), jac_evals {} vs {code} {j_ref} ({:.2})",
+            s.f_evals,
+            s.f_evals as f64 / f_ref as f64,
+            s.jac_evals,
+            s.jac_evals as f64 / j_ref as f64
+        );
+        assert!(
+            s.f_evals <= f_ref,
+            "{key}: f_evals {} > {code} {f_ref}",
+            s.f_evals
+        );
+        assert!(
+            s.jac_evals <= j_ref,
+            "{key}: jac_evals {} > {code} {j_ref}",
+            s.jac_evals
+        );
+    }
+    assert!(compared >= 1, "no reference counts for {key}");
 }
 
 fn report(name: &str, sol: &Solution, err: f64) {
@@ -100,6 +136,8 @@ fn vdpol_mu_1000_matches_ivp_test_set() {
             err,
         );
         assert!(err <= BOUND, "VDPOL rtol {rtol}: err/tol {err}");
+        let kind = if analytic { "analytic" } else { "fd" };
+        assert_not_above_reference(&format!("vdpol_{rtol:e}_{kind}"), &sol);
     }
 }
 
@@ -124,6 +162,8 @@ fn robertson_ode_matches_ivp_test_set() {
             err,
         );
         assert!(err <= BOUND, "ROBER rtol {rtol}: err/tol {err}");
+        let kind = if analytic { "analytic" } else { "fd" };
+        assert_not_above_reference(&format!("rober_ode_{rtol:e}_{kind}"), &sol);
     }
 }
 
@@ -152,6 +192,8 @@ fn robertson_index1_dae_matches_ivp_test_set() {
             err,
         );
         assert!(err <= BOUND, "ROBER DAE rtol {rtol}: err/tol {err}");
+        let kind = if suppress { "suppress" } else { "all" };
+        assert_not_above_reference(&format!("rober_dae_{rtol:e}_{kind}"), &sol);
         // The algebraic equation holds at every output up to the Newton tolerance.
         for k in 0..sol.len() {
             let s = sol.state(k);
@@ -160,8 +202,8 @@ fn robertson_index1_dae_matches_ivp_test_set() {
     }
 }
 
-/// The step, order and Jacobian heuristics are IDA 7's (SUNDIALS `IDACompleteStep`,
-/// `IDAHandleNFlag`, `idaNlsConvTest`): on ROBER (ODE form, rtol 1e-6, analytic Jacobian),
+/// With [`JacobianReuse::WithMatrix`] the step, order and Jacobian heuristics are IDA 7's
+/// (SUNDIALS `IDACompleteStep`, `IDAHandleNFlag`, `idaNlsConvTest`): on ROBER (ODE form, rtol 1e-6, analytic Jacobian),
 /// traced with `scripts/ida_trace.c` against libsundials_ida 7.x, IDA takes 1114 steps with 15
 /// error-test failures, 1387 residual and 108 Jacobian evaluations. The run here must agree
 /// within 1 % (it does exactly; the earlier order rule without IDA's `(j+1)·err_j` weights took
@@ -176,6 +218,7 @@ fn robertson_ode_takes_the_steps_of_ida() {
         rtol,
         atol: atol[0],
         atol_vec: Some(atol.to_vec()),
+        jacobian_reuse: JacobianReuse::WithMatrix,
         ..Default::default()
     };
     let mut solver = Bdf::new(options).unwrap();

@@ -46,6 +46,17 @@ pub(crate) trait Corrector {
         h: f64,
         stats: &mut SolverStats,
     ) -> Result<(), SetupFailure>;
+    /// Whether the corrector keeps the Jacobian of its last [`Corrector::setup`] apart from
+    /// `c_j`, so that [`Corrector::refactor`] can re-form the iteration matrix for a new `c_j`
+    /// without evaluating it again ([`crate::JacobianReuse::Stored`]). Default: no.
+    fn can_refactor(&self) -> bool {
+        false
+    }
+    /// Re-forms the iteration matrix from the stored Jacobian with the leading coefficient
+    /// `cj` and factorises it. Only called when [`Corrector::can_refactor`].
+    fn refactor(&mut self, _cj: f64, _stats: &mut SolverStats) -> Result<(), SetupFailure> {
+        unreachable!("refactor called on a corrector that cannot refactor")
+    }
     /// Called at every corrector attempt after the residual at the predictor has been
     /// evaluated (and after [`Corrector::setup`] when the iteration matrix was re-evaluated):
     /// refreshes the parts of the linear algebra that must be current at every step while the

@@ -5,10 +5,16 @@
 //! §5.2–5.4):
 //! 1. coefficients and predictor from the φ array ([`super::history`]);
 //! 2. corrector: modified Newton on `G(y) = F(t_n, y, y'_pred + c_j (y − y_pred)) = 0` with
-//!    the iteration matrix `∂F/∂y + c_j ∂F/∂y'` frozen at its last evaluation; it is
-//!    re-evaluated on the first step, after a Newton failure with an old matrix, and when
-//!    `c_j` has moved by more than 25 % (`c_j/c_j,old ∉ [0.6, 1.67]`, IDA's `XRATE = 0.25`);
-//!    each correction is scaled by `2/(1 + c_j/c_j,old)` to compensate an old `c_j`.
+//!    an iteration matrix `∂F/∂y + c_j ∂F/∂y'` kept across steps by
+//!    [`BdfOptions::jacobian_reuse`]. Under IDA's rule (`JacobianReuse::WithMatrix`) the
+//!    matrix is re-evaluated on the first step, after a Newton failure with an old matrix, and
+//!    when `c_j` has moved by more than 25 % (`c_j/c_j,old ∉ [0.6, 1.67]`, IDA's
+//!    `XRATE = 0.25`), each correction scaled by `2/(1 + c_j/c_j,old)` to compensate an old
+//!    `c_j`. Under the default `JacobianReuse::Stored` (problems whose Jacobian the corrector
+//!    can keep apart from `c_j`, [`Corrector::can_refactor`]) the Jacobian is re-evaluated
+//!    only on the first step, after a Newton failure with an old Jacobian, when it is
+//!    `max_age` steps old or when the last Newton rate exceeded `slow_rate`; a change of `c_j`
+//!    only re-forms and re-factorises the matrix ([`Corrector::refactor`]).
 //!    Finite-difference iteration matrices use IDA's increments
 //!    `max(√ε·max(|y_j|, |h y'_j|), 1/w_j)` (`idaLsDenseDQJac`). A corrector may also rebuild
 //!    part of its linear algebra at every attempt ([`Corrector::refresh`], ODASSL).
@@ -26,10 +32,12 @@
 //!    ratio `r = (2 E + 1e−4)^(−1/(k+1))`, doubling if `r ≥ 2`, keeping `h` if `1 < r < 2`,
 //!    else `h ← h·max(0.5, min(0.9, r))`.
 //!
-//! These are the heuristics of IDA 7 step for step: traced against `libsundials_ida` 7.x
-//! (`scripts/ida_trace.c`), our runs of VDPOL and ROBER take the same steps, orders and
-//! Jacobian evaluations for the first 100–700 steps, until a relative difference of ~1e-4 in
-//! an error estimate (roundoff in the high differences `φ_k`) makes the runs part.
+//! With `JacobianReuse::WithMatrix` these are the heuristics of IDA 7 step for step: traced
+//! against `libsundials_ida` 7.x (`scripts/ida_trace.c`), our runs of VDPOL and ROBER take the
+//! same steps, orders and Jacobian evaluations for the first 100–700 steps, until a relative
+//! difference of ~1e-4 in an error estimate (roundoff in the high differences `φ_k`) makes the
+//! runs part. The default stored Jacobian takes 7–26 % fewer residual and 43–73 % fewer
+//! Jacobian evaluations than IDA on the same rows (`tests/bdf_stiff.rs`, docs/benchmarks.md).
 //!
 //! Scaled error control ([`BdfOptions::variable_index`]): the Newton and error-test weights of
 //! an index-2 (index-3) component are multiplied by `h` (`h²`) of the step being attempted.
@@ -238,6 +246,7 @@ impl Engine {
             old_norm: 0.0,
             rate: 0.0,
             force_setup: true,
+            jac_age: 0,
         };
         let mut phase_startup = true;
         let mut tn = t0;
@@ -273,6 +282,7 @@ impl Engine {
                 Err(e) => return Err(fail(e, sol, stats)),
             };
             stats.steps += 1;
+            newton.jac_age += 1;
             self.complete_step(opts, test, stats.steps, &mut phase_startup);
             // Projection of the accepted state (after the order decision, which uses the
             // corrector's own error estimates); its change is folded into the correction.

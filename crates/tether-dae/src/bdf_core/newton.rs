@@ -1,11 +1,13 @@
 //! Predictor and modified Newton corrector of the BDF step (IDA's `IDANls`, Hindmarsh et al.
-//! 2005, §2.1, eq. (2.7)): matrix reuse while `c_j/c_j,old ∈ [0.6, 1.67]`, the correction
-//! scaled by `2/(1 + c_j/c_j,old)`, convergence when `ρ/(1−ρ) ‖δ_m‖ ≤ 0.33` with the rate
+//! 2005, §2.1, eq. (2.7)): under IDA's rule matrix reuse while `c_j/c_j,old ∈ [0.6, 1.67]` and
+//! the correction scaled by `2/(1 + c_j/c_j,old)`; under the stored-Jacobian rule
+//! ([`crate::JacobianReuse::Stored`]) re-factorisation for a new `c_j` and re-evaluation by age,
+//! slow convergence or failure; convergence when `ρ/(1−ρ) ‖δ_m‖ ≤ 0.33` with the rate
 //! `ρ = (‖δ_m‖/‖δ_0‖)^(1/m)`, divergence when `ρ > 0.9`. Nothing here allocates.
 
 use super::corrector::{Corrector, SetupFailure};
 use super::engine::Engine;
-use super::options::BdfOptions;
+use super::options::{BdfOptions, JacobianReuse};
 use crate::norm::wrms_norm_weighted;
 use crate::{DaeError, SolverStats};
 
@@ -45,6 +47,8 @@ pub(super) struct NewtonState {
     pub(super) old_norm: f64,
     pub(super) rate: f64,
     pub(super) force_setup: bool,
+    /// Accepted steps since the Jacobian was last evaluated.
+    pub(super) jac_age: usize,
 }
 
 impl Engine {
@@ -99,7 +103,8 @@ impl Engine {
         }
     }
 
-    /// Predictor and modified Newton corrector (IDANls).
+    /// Predictor and modified Newton corrector (IDANls), with the Jacobian kept by
+    /// [`BdfOptions::jacobian_reuse`].
     pub(super) fn nonlinear_solve<C: Corrector>(
         &mut self,
         corr: &mut C,
@@ -111,11 +116,30 @@ impl Engine {
         let cj = self.hist.cj;
         let h = self.hist.h;
         newton.cj_ratio = cj / newton.cj_old;
-        let lo = (1.0 - XRATE) / (1.0 + XRATE);
-        let mut call_setup = corr.setup_every_step()
-            || newton.force_setup
-            || newton.cj_ratio < lo
-            || newton.cj_ratio > 1.0 / lo;
+        let stored = match opts.jacobian_reuse {
+            JacobianReuse::Stored {
+                max_age,
+                refactor_tolerance,
+                slow_rate,
+            } if corr.can_refactor() && !corr.setup_every_step() => {
+                Some((max_age, refactor_tolerance, slow_rate))
+            }
+            _ => None,
+        };
+        let mut call_setup = corr.setup_every_step() || newton.force_setup;
+        let mut call_refactor = false;
+        match stored {
+            Some((max_age, tol, slow)) => {
+                // A slow last iteration says the stored Jacobian no longer fits.
+                call_setup |=
+                    newton.jac_age >= max_age || (newton.jac_age > 0 && newton.rate > slow);
+                call_refactor = (newton.cj_ratio - 1.0).abs() > tol;
+            }
+            None => {
+                let lo = (1.0 - XRATE) / (1.0 + XRATE);
+                call_setup |= newton.cj_ratio < lo || newton.cj_ratio > 1.0 / lo;
+            }
+        }
         if cj != newton.cj_last {
             newton.ss = 100.0;
         }
@@ -127,19 +151,28 @@ impl Engine {
                 return Err(classify(e));
             }
             let jac_current = call_setup;
-            if call_setup {
-                match corr.setup(tn, &self.y, &self.yp, cj, &self.ewt_fd, h, stats) {
-                    Ok(()) => {}
-                    Err(SetupFailure::Singular { pivot }) => {
-                        newton.force_setup = true;
-                        return Err(NlsFailure::Recoverable(Recoverable::Singular { pivot }));
-                    }
-                    Err(SetupFailure::Fatal(e)) => return Err(NlsFailure::Fatal(e)),
+            let rebuilt = if call_setup {
+                corr.setup(tn, &self.y, &self.yp, cj, &self.ewt_fd, h, stats)
+                    .map(|()| newton.jac_age = 0)
+            } else if call_refactor {
+                corr.refactor(cj, stats)
+            } else {
+                Ok(())
+            };
+            match rebuilt {
+                Ok(()) => {}
+                Err(SetupFailure::Singular { pivot }) => {
+                    newton.force_setup = true;
+                    return Err(NlsFailure::Recoverable(Recoverable::Singular { pivot }));
                 }
+                Err(SetupFailure::Fatal(e)) => return Err(NlsFailure::Fatal(e)),
+            }
+            if call_setup || call_refactor {
                 newton.cj_old = cj;
                 newton.cj_ratio = 1.0;
                 newton.ss = 20.0;
                 newton.force_setup = false;
+                call_refactor = false;
             }
             match corr.refresh(tn, &self.y, &self.ewt, h, stats) {
                 // A rebuilt matrix invalidates the convergence rate of the last step (as

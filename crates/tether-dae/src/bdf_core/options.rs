@@ -67,6 +67,52 @@ pub struct BdfOptions {
     /// test, local error test, initial step, finite-difference increments and ODASSL's row
     /// scaling `D` (as LSODE's `ITOL = 4`, `RTOL(i)`). Default `None` (scalar `rtol`).
     pub rtol_vec: Option<Vec<f64>>,
+    /// How the Jacobian is kept between steps; see [`JacobianReuse`]. Default
+    /// [`JacobianReuse::default`] (stored Jacobian, CVODE's limits).
+    pub jacobian_reuse: JacobianReuse,
+}
+
+/// When the BDF re-evaluates the Jacobian and when it only re-forms and re-factorises the
+/// iteration matrix `∂F/∂y + c_j ∂F/∂y'` (`c_j M − ∂f/∂y` for an ODE).
+///
+/// [`JacobianReuse::Stored`] applies to problems whose Jacobian the solver can keep apart from
+/// `c_j`: every [`crate::OdeSystem`] in [`crate::Bdf`], and an [`crate::ImplicitDae`] with
+/// [`crate::ImplicitDae::has_jacobian_parts`] in [`crate::BdfDae`]. Other problems (a combined
+/// iteration matrix only, finite-difference DAE matrices, ODASSL) follow
+/// [`JacobianReuse::WithMatrix`] whatever is chosen.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum JacobianReuse {
+    /// SUNDIALS IDA's rule: Jacobian and matrix are evaluated together, on the first step,
+    /// after a Newton failure with an old matrix and when `c_j/c_j,old ∉ [0.6, 1.67]`; in
+    /// between, corrections are scaled by `2/(1 + c_j/c_j,old)`.
+    WithMatrix,
+    /// The Jacobian is stored, as in CVODE (Hindmarsh et al. 2005, §2.1) and RADAU5 (Hairer &
+    /// Wanner, *Solving ODEs II*, §IV.8). It is re-evaluated on the first step, after a Newton
+    /// failure with an old Jacobian, when it is `max_age` accepted steps old (CVODE's
+    /// `MSBJ`), and when the last Newton iteration converged with a rate above `slow_rate`
+    /// (RADAU5's `THET` test). In between, the matrix is re-formed from the stored Jacobian
+    /// (a factorisation, no evaluation) whenever `|c_j/c_j,old − 1| > refactor_tolerance`
+    /// (CVODE's `DGMAX`), so the correction is never scaled for a stale `c_j`.
+    Stored {
+        /// Accepted steps after which the Jacobian is re-evaluated (≥ 1). Default 50 (CVODE 51).
+        max_age: usize,
+        /// Relative change of `c_j` that triggers a re-factorisation (≥ 0). Default 0.1
+        /// (CVODE: 0.3).
+        refactor_tolerance: f64,
+        /// Newton rate `ρ` above which the next step re-evaluates the Jacobian (in (0, 1]).
+        /// Default 0.1.
+        slow_rate: f64,
+    },
+}
+
+impl Default for JacobianReuse {
+    fn default() -> Self {
+        Self::Stored {
+            max_age: 50,
+            refactor_tolerance: 0.1,
+            slow_rate: 0.1,
+        }
+    }
 }
 
 impl Default for BdfOptions {
@@ -87,6 +133,7 @@ impl Default for BdfOptions {
             fixed_step: None,
             variable_index: None,
             rtol_vec: None,
+            jacobian_reuse: JacobianReuse::default(),
         }
     }
 }
@@ -175,6 +222,30 @@ impl BdfOptions {
                     "variable_index",
                     f64::from(bad),
                     "every entry must be 1, 2 or 3",
+                ));
+            }
+        }
+        if let JacobianReuse::Stored {
+            max_age,
+            refactor_tolerance,
+            slow_rate,
+        } = self.jacobian_reuse
+        {
+            if max_age == 0 {
+                return Err(invalid("jacobian_reuse.max_age", 0.0, "must be >= 1"));
+            }
+            if !(refactor_tolerance.is_finite() && refactor_tolerance >= 0.0) {
+                return Err(invalid(
+                    "jacobian_reuse.refactor_tolerance",
+                    refactor_tolerance,
+                    "must be finite and >= 0",
+                ));
+            }
+            if !(slow_rate > 0.0 && slow_rate <= 1.0) {
+                return Err(invalid(
+                    "jacobian_reuse.slow_rate",
+                    slow_rate,
+                    "must be in (0, 1]",
                 ));
             }
         }

@@ -11,6 +11,14 @@
 //! | [`pendulum`] | planar pendulum in Cartesian coordinates, index 3 | minimal-coordinate ODE |
 //! | [`double_pendulum`] | planar double pendulum, index 3 | minimal-coordinate ODE |
 
+//!
+//! [`WithoutJacobian`] hides a problem's analytic Jacobian, to compare a solver's
+//! finite-difference runs with its analytic ones on the same problem.
+
+use faer::MatMut;
+
+use crate::{EvalResult, OdeSystem};
+
 pub mod arenstorf;
 pub mod double_pendulum;
 pub mod harmonic_oscillator;
@@ -18,3 +26,23 @@ pub mod linear;
 pub mod pendulum;
 pub mod robertson;
 pub mod van_der_pol;
+
+/// The ODE `P` with its analytic Jacobian hidden: [`OdeSystem::has_jacobian`] is false, so
+/// solvers use finite differences. Right-hand side and mass matrix are `P`'s.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WithoutJacobian<P>(pub P);
+
+impl<P: OdeSystem> OdeSystem for WithoutJacobian<P> {
+    fn dim(&self) -> usize {
+        self.0.dim()
+    }
+    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> EvalResult {
+        self.0.rhs(t, y, dy)
+    }
+    fn has_mass_matrix(&self) -> bool {
+        self.0.has_mass_matrix()
+    }
+    fn mass_matrix(&mut self, t: f64, y: &[f64], m: MatMut<'_, f64>) -> EvalResult {
+        self.0.mass_matrix(t, y, m)
+    }
+}

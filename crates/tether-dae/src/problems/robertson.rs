@@ -118,6 +118,25 @@ impl ImplicitDae for RobertsonDae {
         Ok(())
     }
 
+    fn has_jacobian_parts(&self) -> bool {
+        true
+    }
+
+    /// `∂F/∂y` (rows 0, 1: `−∂f/∂y`; row 2: the constraint) and `∂F/∂y' = diag(1, 1, 0)`.
+    fn jacobian_parts(
+        &mut self,
+        t: f64,
+        y: &[f64],
+        yp: &[f64],
+        mut dfdy: MatMut<'_, f64>,
+        mut dfdyp: MatMut<'_, f64>,
+    ) -> EvalResult {
+        self.iteration_matrix(t, y, yp, 0.0, dfdy.as_mut())?;
+        dfdyp[(0, 0)] = 1.0;
+        dfdyp[(1, 1)] = 1.0;
+        Ok(())
+    }
+
     fn variable_kinds(&self, kinds: &mut [VariableKind]) {
         kinds[0] = VariableKind::Differential;
         kinds[1] = VariableKind::Differential;
