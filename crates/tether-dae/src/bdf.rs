@@ -13,7 +13,8 @@
 //! Jacobian ([`crate::fd::FdJacobian::ode_jacobian`], `n` extra `f` evaluations). For a
 //! state-dependent `M` the term `∂(M y')/∂y` is left out of the iteration matrix (a modified
 //! Newton iteration still converges, more slowly). `∂f/∂y` is stored: a new `c_j` re-forms and
-//! re-factorises `c_j M − ∂f/∂y` without calling the problem ([`crate::JacobianReuse`]). `y'_0 = M⁻¹ f(t0, y0)` is computed by LU;
+//! re-factorises `c_j M − ∂f/∂y` without calling the problem ([`crate::JacobianReuse`]).
+//! `y'_0 = M⁻¹ f(t0, y0)` is computed by LU;
 //! with a singular `M` (a DAE in mass-matrix form) pass a consistent `y'_0` to
 //! [`Bdf::solve_with_derivative`].
 //!
@@ -188,10 +189,7 @@ impl<P: OdeSystem + ?Sized> Corrector for OdeCorrector<'_, P> {
                 a[(i, j)] = cj * m - lin.jac[(i, j)];
             }
         }
-        stats.factorizations += 1;
-        lin.lu
-            .factor()
-            .map_err(|pivot| SetupFailure::Singular { pivot })
+        lin.lu.factor_iteration_matrix(stats)
     }
 
     fn correction(&mut self, delta: &mut [f64], scale: f64) {

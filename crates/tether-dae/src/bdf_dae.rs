@@ -183,10 +183,7 @@ impl<D: ImplicitDae + ?Sized> Corrector for DaeCorrector<'_, D> {
                 )
                 .map_err(SetupFailure::Fatal)?;
         }
-        stats.factorizations += 1;
-        lin.lu
-            .factor()
-            .map_err(|pivot| SetupFailure::Singular { pivot })
+        lin.lu.factor_iteration_matrix(stats)
     }
 
     fn can_refactor(&self) -> bool {
@@ -203,10 +200,7 @@ impl<D: ImplicitDae + ?Sized> Corrector for DaeCorrector<'_, D> {
                 a[(i, j)] = lin.dfdy[(i, j)] + cj * lin.dfdyp[(i, j)];
             }
         }
-        stats.factorizations += 1;
-        lin.lu
-            .factor()
-            .map_err(|pivot| SetupFailure::Singular { pivot })
+        lin.lu.factor_iteration_matrix(stats)
     }
 
     fn correction(&mut self, delta: &mut [f64], scale: f64) {

@@ -23,6 +23,9 @@ use faer::linalg::triangular_solve;
 use faer::perm::PermRef;
 use faer::{Conj, Mat, MatMut, Par};
 
+use super::corrector::SetupFailure;
+use crate::SolverStats;
+
 /// `n × n` LU factorisation `P A = L U` held in place.
 pub(crate) struct DenseLu {
     lu: Mat<f64>,
@@ -88,6 +91,20 @@ impl DenseLu {
             }
         }
         Ok(())
+    }
+
+    /// [`DenseLu::factor`] of a corrector's iteration matrix: counted in
+    /// `stats.factorizations`, a zero pivot reported as [`SetupFailure::Singular`].
+    ///
+    /// # Errors
+    /// [`SetupFailure::Singular`] with the first numerically zero pivot.
+    pub(crate) fn factor_iteration_matrix(
+        &mut self,
+        stats: &mut SolverStats,
+    ) -> Result<(), SetupFailure> {
+        stats.factorizations += 1;
+        self.factor()
+            .map_err(|pivot| SetupFailure::Singular { pivot })
     }
 
     /// The Newton correction of the BDF correctors: writes `scale · A⁻¹ res` into `delta`

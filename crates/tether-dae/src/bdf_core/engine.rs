@@ -37,7 +37,7 @@
 //! same steps, orders and Jacobian evaluations for the first 100–700 steps, until a relative
 //! difference of ~1e-4 in an error estimate (roundoff in the high differences `φ_k`) makes the
 //! runs part. The default stored Jacobian takes 7–26 % fewer residual and 43–73 % fewer
-//! Jacobian evaluations than IDA on the same rows (`tests/bdf_stiff.rs`, docs/benchmarks.md).
+//! Jacobian evaluations than IDA on the same rows (`tests/bdf_stiff.rs`, docs/benchmarks_dae.md).
 //!
 //! Scaled error control ([`BdfOptions::variable_index`]): the Newton and error-test weights of
 //! an index-2 (index-3) component are multiplied by `h` (`h²`) of the step being attempted.

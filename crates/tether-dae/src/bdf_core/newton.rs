@@ -153,7 +153,6 @@ impl Engine {
             let jac_current = call_setup;
             let rebuilt = if call_setup {
                 corr.setup(tn, &self.y, &self.yp, cj, &self.ewt_fd, h, stats)
-                    .map(|()| newton.jac_age = 0)
             } else if call_refactor {
                 corr.refactor(cj, stats)
             } else {
@@ -166,6 +165,9 @@ impl Engine {
                     return Err(NlsFailure::Recoverable(Recoverable::Singular { pivot }));
                 }
                 Err(SetupFailure::Fatal(e)) => return Err(NlsFailure::Fatal(e)),
+            }
+            if call_setup {
+                newton.jac_age = 0;
             }
             if call_setup || call_refactor {
                 newton.cj_old = cj;

@@ -320,10 +320,7 @@ impl<P: OverdeterminedDae + ?Sized> Corrector for OdasslCorrector<'_, P> {
                 }
             }
         }
-        stats.factorizations += 1;
-        ws.k_lu
-            .factor()
-            .map_err(|k| SetupFailure::Singular { pivot: k })?;
+        ws.k_lu.factor_iteration_matrix(stats)?;
         Ok(true)
     }
 
