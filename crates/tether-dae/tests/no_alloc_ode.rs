@@ -1,10 +1,6 @@
 //! Zero allocation per step after set-up: DOPRI5, ABM and RK4 solving into a pre-sized
 //! `Solution` allocate nothing, counted by a global allocator wrapper (per thread, so other
 //! test threads do not interfere).
-#![allow(unsafe_code)] // the counting GlobalAlloc needs `unsafe impl`
-
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
 
 use tether_dae::abm::{Abm, AbmOptions};
 use tether_dae::dopri5::{Dopri5, Dopri5Options};
@@ -12,36 +8,9 @@ use tether_dae::problems::arenstorf::{self, Arenstorf};
 use tether_dae::rk4::{Rk4, Rk4Options};
 use tether_dae::{DaeError, NoProjection, Solution};
 
-struct Counting;
-
-thread_local! {
-    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
-}
-
-// SAFETY: forwards every call to the system allocator unchanged; only counts.
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
-        // SAFETY: same contract as the caller's.
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        // SAFETY: same contract as the caller's.
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
-        // SAFETY: same contract as the caller's.
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
-
-#[global_allocator]
-static GLOBAL: Counting = Counting;
-
-fn allocations() -> usize {
-    ALLOCATIONS.with(Cell::get)
-}
+#[path = "support/counting_allocator.rs"]
+mod counting_allocator;
+use counting_allocator::allocations;
 
 /// Output every 0.01 over one period of the Arenstorf orbit (1 706 outputs).
 fn grid() -> Vec<f64> {

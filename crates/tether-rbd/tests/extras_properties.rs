@@ -7,10 +7,7 @@
 //!
 //! Finite differences: central, step `FD_STEP`, through `Model::integrate` (Pinocchio's
 //! `unittest/rnea-derivatives.cpp` pattern); their tolerance is `FD_TOL` relative.
-#![allow(unsafe_code)] // the counting `GlobalAlloc` of the allocation test needs `unsafe impl`
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
 use std::sync::LazyLock;
 
 use nalgebra::{
@@ -24,6 +21,10 @@ use tether_rbd::{
     slotine_li_regressor, BodyId, Data, Inertia, JointKind, JointProperties, Mimic, Model,
     ModelBuilder, RbdError,
 };
+
+#[path = "support/counting_allocator.rs"]
+mod counting_allocator;
+use counting_allocator::allocations;
 
 const CASES: u32 = 32;
 /// Step of the central finite differences.
@@ -532,42 +533,6 @@ fn center_of_mass_of_a_massless_model_is_an_error() {
         Err(RbdError::InvalidValue { .. })
     ));
     assert_eq!(potential_energy(&model, &mut data, &[0.3]).unwrap(), 0.0);
-}
-
-/// Counts the allocations of the current thread (other test threads do not interfere).
-struct CountingAllocator;
-
-thread_local! {
-    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
-}
-
-fn count() {
-    let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
-}
-
-unsafe impl GlobalAlloc for CountingAllocator {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        count();
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn alloc_zeroed(&self, layout: Layout) -> *mut u8 {
-        count();
-        unsafe { System.alloc_zeroed(layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        count();
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-}
-
-#[global_allocator]
-static GLOBAL: CountingAllocator = CountingAllocator;
-
-fn allocations() -> usize {
-    ALLOCATIONS.with(|c| c.get())
 }
 
 #[test]

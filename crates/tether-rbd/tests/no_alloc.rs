@@ -1,10 +1,6 @@
 //! After `Data::new`, the core algorithms (and `Model::integrate_to`) allocate nothing: a counting global allocator (this test
 //! binary only) must see zero allocations across a loop of calls, on a tree with a free-flyer
 //! root and on one with a mimic joint (ABA's Cholesky fallback).
-#![allow(unsafe_code)] // implementing `GlobalAlloc` needs `unsafe impl`; test binary only
-
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
 
 use nalgebra::{DMatrix, Isometry3, Matrix3, Translation3, UnitQuaternion, Vector3};
 use tether_rbd::{
@@ -13,42 +9,9 @@ use tether_rbd::{
     FrameKind, Inertia, JointKind, JointProperties, Mimic, Model, ModelBuilder, ReferenceFrame,
 };
 
-/// Counts the allocations of the current thread (other test-harness threads do not interfere).
-struct CountingAllocator;
-
-thread_local! {
-    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
-}
-
-fn count() {
-    // `try_with`: the thread-local may already be gone while a thread shuts down.
-    let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
-}
-
-unsafe impl GlobalAlloc for CountingAllocator {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        count();
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn alloc_zeroed(&self, layout: Layout) -> *mut u8 {
-        count();
-        unsafe { System.alloc_zeroed(layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        count();
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-}
-
-#[global_allocator]
-static GLOBAL: CountingAllocator = CountingAllocator;
-
-fn allocations() -> usize {
-    ALLOCATIONS.with(|c| c.get())
-}
+#[path = "support/counting_allocator.rs"]
+mod counting_allocator;
+use counting_allocator::allocations;
 
 fn model(free_flyer: bool, mimic: bool) -> Model {
     let mut b = ModelBuilder::new("tree");
