@@ -9,9 +9,9 @@
 // one JSON object {"NAME": {"ALGORITHM": median_ns_per_call, ...}, ...} on stdout.
 //
 // Method (identical to xtask/src/bench_rbd.rs):
-// - 64 states from splitmix64 seeded with 42, drawn in the order q, v, a, tau per state:
-//   q = pi*u (one angle per joint, see seeded_states), v = 2u, a = 5u, tau = 10u with u uniform
-//   in [-1, 1);
+// - 64 states from splitmix64 seeded with 42, drawn in the order q, v, a, tau per state, nv
+//   numbers each: angles pi*u (one per degree of freedom, see seeded_states), v = 2u, a = 5u,
+//   tau = 10u with u uniform in [-1, 1);
 // - the calls cycle through the states; warm-up of kWarmupSeconds; the batch length is the
 //   smallest power of two whose batch takes at least kMinBatchSeconds; kBatches batches;
 // - the result is the median over batches of (batch time / calls in the batch).
@@ -66,9 +66,11 @@ struct State {
   Eigen::VectorXd q, v, a, tau;
 };
 
-// Draws one angle (or length) per degree of freedom, as the Rust side does with its q, then
-// writes it in Pinocchio's layout: a continuous joint (Pinocchio's unbounded revolute, nq = 2)
-// takes (cos q, sin q).
+// Draws one angle (or length) per degree of freedom, as the Rust side does, then writes it in
+// Pinocchio's layout: a revolute or prismatic joint takes it as q; a continuous joint
+// (Pinocchio's unbounded revolute, nq = 2) takes (cos q, sin q); a free flyer (nq 7, nv 6) takes
+// its six as the translation and the rotation vector t of its quaternion
+// (sin(|t|/2) t/|t|, cos(|t|/2)), stored (x, y, z, qx, qy, qz, qw) as on the Rust side.
 std::vector<State> seeded_states(const pinocchio::Model &model) {
   const double pi = 3.14159265358979323846;
   SplitMix64 rng{kSeed};
@@ -85,17 +87,25 @@ std::vector<State> seeded_states(const pinocchio::Model &model) {
     for (int i = 0; i < model.nv; ++i) s.tau[i] = 10.0 * rng.uniform();
     for (std::size_t j = 1; j < model.joints.size(); ++j) {
       const auto &joint = model.joints[j];
-      if (joint.nv() != 1) {
-        std::fprintf(stderr, "joint %zu has nv %d: only 1-DOF joints are supported\n", j,
-                     joint.nv());
+      const int iq = joint.idx_q(), iv = joint.idx_v();
+      if (joint.nv() == 6 && joint.nq() == 7) {
+        for (int k = 0; k < 3; ++k) s.q[iq + k] = angles[iv + k];
+        const double t0 = angles[iv + 3], t1 = angles[iv + 4], t2 = angles[iv + 5];
+        const double n = std::sqrt(t0 * t0 + t1 * t1 + t2 * t2);
+        const double sn = n > 0.0 ? std::sin(0.5 * n) / n : 0.5;
+        s.q[iq + 3] = t0 * sn;
+        s.q[iq + 4] = t1 * sn;
+        s.q[iq + 5] = t2 * sn;
+        s.q[iq + 6] = std::cos(0.5 * n);
+      } else if (joint.nv() != 1) {
+        std::fprintf(stderr, "joint %zu has nv %d: only 1-DOF joints and free flyers are supported\n",
+                     j, joint.nv());
         std::exit(1);
-      }
-      const double angle = angles[joint.idx_v()];
-      if (joint.nq() == 2) {
-        s.q[joint.idx_q()] = std::cos(angle);
-        s.q[joint.idx_q() + 1] = std::sin(angle);
+      } else if (joint.nq() == 2) {
+        s.q[iq] = std::cos(angles[iv]);
+        s.q[iq + 1] = std::sin(angles[iv]);
       } else {
-        s.q[joint.idx_q()] = angle;
+        s.q[iq] = angles[iv];
       }
     }
   }

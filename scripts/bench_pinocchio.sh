@@ -36,22 +36,31 @@ if [[ ! -x "$binary" || "$here/bench_pinocchio.cpp" -nt "$binary" ]]; then
     -L"$prefix/lib" -Wl,-rpath,"$prefix/lib" -lboost_serialization
 fi
 
-# MODEL:FRAME pairs (override with BENCH_MODELS="name:frame ..."): the same models and
-# end-effector frames as xtask/src/bench_rbd.rs. Each URDF is parsed by Pinocchio's Python
-# bindings and handed to the benchmark as a serialised model.
+# MODEL:FRAME[:ff] entries (override with BENCH_MODELS="name:frame[:ff] ..."): the same models
+# and end-effector frames as xtask/src/bench_rbd.rs; `:ff` loads the URDF with a free-flyer root
+# joint, `buildModelFromUrdf(urdf, JointModelFreeFlyer())`, as tether-rbd's
+# `Model::from_urdf_file_with_free_flyer`. Each URDF is parsed by Pinocchio's Python bindings and
+# handed to the benchmark as a serialised model.
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 args=()
-for entry in ${BENCH_MODELS:-puma560:flange planar2:tip planar3:tip panda:ee}; do
-  name="${entry%%:*}"
-  frame="${entry##*:}"
+default_models="puma560:flange planar2:tip planar3:tip panda:ee humanoid:l_palm:ff"
+default_models+=" binary_tree384:tip chain384:tip"
+for entry in ${BENCH_MODELS:-$default_models}; do
+  IFS=: read -r name frame base <<<"$entry"
   urdf="$models/$name.urdf"
   if [[ ! -f "$urdf" ]]; then
     echo "missing model $urdf" >&2
     exit 1
   fi
-  python3 -c 'import sys, pinocchio; pinocchio.buildModelFromUrdf(sys.argv[1]).saveToText(sys.argv[2])' \
-    "$urdf" "$work/$name.txt"
+  python3 -c '
+import sys, pinocchio
+urdf, out, base = sys.argv[1:]
+if base == "ff":
+    model = pinocchio.buildModelFromUrdf(urdf, pinocchio.JointModelFreeFlyer())
+else:
+    model = pinocchio.buildModelFromUrdf(urdf)
+model.saveToText(out)' "$urdf" "$work/$name.txt" "${base:-}"
   args+=("$name" "$work/$name.txt" "$frame")
 done
 "$binary" "${args[@]}"

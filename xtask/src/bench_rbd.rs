@@ -2,14 +2,17 @@
 //! bundled model, as a table or as JSON `{"MODEL": {"ALGORITHM": ns_per_call}}`.
 //!
 //! Method (the same as `scripts/bench_pinocchio.cpp`, so the two can be read side by side):
-//! - 64 states from splitmix64 seeded with `SEED`, drawn in the order q, v, a, τ per state:
-//!   `q = π u`, `v = 2u`, `a = 5u`, `τ = 10u`, `u` uniform in [−1, 1) (fixed-base models only);
+//! - 64 states from splitmix64 seeded with `SEED`, drawn in the order q, v, a, τ per state,
+//!   `nv` numbers each: angles `π u`, `v = 2u`, `a = 5u`, `τ = 10u`, `u` uniform in [−1, 1); a
+//!   1-DOF joint takes its angle as `q`, a free flyer takes its six as the translation and the
+//!   rotation vector `θ` of its quaternion `(sin(|θ|/2) θ/|θ|, cos(|θ|/2))` (see [`configuration`]);
 //! - the calls cycle through the states; a warm-up of `WARMUP`; the batch length is the smallest
 //!   power of two whose batch lasts at least `MIN_BATCH`; `BATCHES` batches;
 //! - the result is the median over batches of (batch time / calls), results through
 //!   `std::hint::black_box`.
 //!
-//! Models are read from `CARGO_MANIFEST_DIR/../models` (the workspace's `models/`). Run it from a
+//! Models are read from `CARGO_MANIFEST_DIR/../models` (the workspace's `models/`);
+//! `TETHER_BENCH_MODELS` (names separated by spaces or commas) restricts the run to some of them. Run it from a
 //! release build (`cargo xtask` is aliased to one, or `cargo run --release -p xtask -- bench rbd`):
 //! debug timings are meaningless.
 
@@ -22,15 +25,19 @@ use tether_control::SplitMix64;
 use tether_rbd::{
     aba, aba_derivatives, coriolis_matrix, crba, forward_kinematics, frame_classical_acceleration,
     frame_jacobian, gravity_torques, joint_torque_regressor, nonlinear_effects, rnea,
-    rnea_derivatives, Data, FrameId, Model, ReferenceFrame,
+    rnea_derivatives, BodyId, Data, FrameId, JointKind, Model, ReferenceFrame,
 };
 
-/// Bundled models and the end-effector frame used for the frame algorithms.
-const MODELS: [(&str, &str); 4] = [
-    ("puma560", "flange"),
-    ("planar2", "tip"),
-    ("planar3", "tip"),
-    ("panda", "ee"),
+/// Bundled models, the end-effector frame used for the frame algorithms, and whether the model
+/// is loaded with a free-flyer root ([`Model::from_urdf_file_with_free_flyer`]).
+const MODELS: [(&str, &str, bool); 7] = [
+    ("puma560", "flange", false),
+    ("planar2", "tip", false),
+    ("planar3", "tip", false),
+    ("panda", "ee", false),
+    ("humanoid", "l_palm", true),
+    ("binary_tree384", "tip", false),
+    ("chain384", "tip", false),
 ];
 /// Algorithms in table order.
 const ALGORITHMS: [&str; 12] = [
@@ -67,17 +74,40 @@ struct State {
     tau: Vec<f64>,
 }
 
-fn seeded_states(nq: usize, nv: usize) -> Vec<State> {
+/// The configuration of `model` from one number per degree of freedom (in `v` order): the angle
+/// (or length) of a 1-DOF joint; for a free flyer its translation and the rotation vector of its
+/// quaternion. Mimic joints have no coordinates of their own.
+fn configuration(model: &Model, angles: &[f64]) -> Vec<f64> {
+    let mut q = vec![0.0; model.nq()];
+    for b in (1..=model.nbodies()).map(BodyId) {
+        if model.mimic(b).is_some() {
+            continue;
+        }
+        let (iq, iv) = (model.idx_q(b), model.idx_v(b));
+        if *model.joint_kind(b) == JointKind::FreeFlyer {
+            q[iq..iq + 3].copy_from_slice(&angles[iv..iv + 3]);
+            let t = &angles[iv + 3..iv + 6];
+            let n = (t[0] * t[0] + t[1] * t[1] + t[2] * t[2]).sqrt();
+            let s = if n > 0.0 { (0.5 * n).sin() / n } else { 0.5 };
+            q[iq + 3..iq + 7].copy_from_slice(&[t[0] * s, t[1] * s, t[2] * s, (0.5 * n).cos()]);
+        } else {
+            q[iq] = angles[iv];
+        }
+    }
+    q
+}
+
+fn seeded_states(model: &Model) -> Vec<State> {
+    let nv = model.nv();
     let mut rng = SplitMix64(SEED);
-    let mut draw = |n: usize, scale: f64| -> Vec<f64> {
-        (0..n).map(|_| scale * symmetric(&mut rng)).collect()
-    };
+    let mut draw =
+        |scale: f64| -> Vec<f64> { (0..nv).map(|_| scale * symmetric(&mut rng)).collect() };
     (0..STATES)
         .map(|_| State {
-            q: draw(nq, std::f64::consts::PI),
-            v: draw(nv, 2.0),
-            a: draw(nv, 5.0),
-            tau: draw(nv, 10.0),
+            q: configuration(model, &draw(std::f64::consts::PI)),
+            v: draw(2.0),
+            a: draw(5.0),
+            tau: draw(10.0),
         })
         .collect()
 }
@@ -128,13 +158,7 @@ fn models_dir() -> PathBuf {
 
 /// Times every algorithm on one model.
 fn bench_model(model: &Model, frame: FrameId) -> Result<BTreeMap<&'static str, f64>, String> {
-    if model.nq() != model.nv() {
-        return Err(format!(
-            "model {}: free-flyer models are not benchmarked",
-            model.name()
-        ));
-    }
-    let states = seeded_states(model.nq(), model.nv());
+    let states = seeded_states(model);
     let mut data = Data::new(model);
     let mut jac = nalgebra::DMatrix::zeros(6, model.nv());
     let lwa = ReferenceFrame::LocalWorldAligned;
@@ -213,10 +237,15 @@ fn bench_model(model: &Model, frame: FrameId) -> Result<BTreeMap<&'static str, f
     Ok(out)
 }
 
-/// Loads one bundled model and its end-effector frame.
-fn load(name: &str, frame_name: &str) -> Result<(Model, FrameId), String> {
+/// Loads one bundled model (with a free-flyer root if `free_flyer`) and its end-effector frame.
+fn load(name: &str, frame_name: &str, free_flyer: bool) -> Result<(Model, FrameId), String> {
     let path = models_dir().join(format!("{name}.urdf"));
-    let model = Model::from_urdf_file(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let model = if free_flyer {
+        Model::from_urdf_file_with_free_flyer(&path)
+    } else {
+        Model::from_urdf_file(&path)
+    }
+    .map_err(|e| format!("{}: {e}", path.display()))?;
     let frame = model
         .frame_id(frame_name)
         .map_err(|e| format!("{}: {e}", path.display()))?;
@@ -228,8 +257,15 @@ fn load(name: &str, frame_name: &str) -> Result<(Model, FrameId), String> {
 pub fn run(json: bool) -> Result<(), String> {
     let mut results: BTreeMap<&str, BTreeMap<&str, f64>> = BTreeMap::new();
     let mut failures = Vec::new();
-    for (name, frame_name) in MODELS {
-        let timed = load(name, frame_name).and_then(|(model, frame)| bench_model(&model, frame));
+    // `TETHER_BENCH_MODELS="humanoid chain384"` times a subset.
+    let only = std::env::var("TETHER_BENCH_MODELS").ok();
+    let selected = |name: &str| {
+        only.as_deref()
+            .is_none_or(|list| list.split([' ', ',']).any(|n| n == name))
+    };
+    for (name, frame_name, free_flyer) in MODELS.into_iter().filter(|m| selected(m.0)) {
+        let timed = load(name, frame_name, free_flyer)
+            .and_then(|(model, frame)| bench_model(&model, frame));
         match timed {
             Ok(r) => {
                 results.insert(name, r);

@@ -51,7 +51,7 @@ use crate::rnea_derivatives::{
 use crate::spatial::{force_cross, motion_cross, Se3};
 use crate::RbdError;
 
-/// `out = −a · b` (all nv × nv, column-major), column by column.
+/// `out = −a · b` (all nv × nv, column-major), column by column, skipping the zero entries of `b`.
 fn neg_product(a: &DMatrix<f64>, b: &DMatrix<f64>, out: &mut DMatrix<f64>) {
     let n = a.nrows();
     let (a, b) = (a.as_slice(), b.as_slice());
@@ -60,16 +60,14 @@ fn neg_product(a: &DMatrix<f64>, b: &DMatrix<f64>, out: &mut DMatrix<f64>) {
         .chunks_exact_mut(n)
         .zip(b.chunks_exact(n))
     {
-        // column axpys (the rows are independent lanes), the first one initialising the column
-        let mut terms = a.chunks_exact(n).zip(b_col);
-        if let Some((a_col, &bkc)) = terms.next() {
-            for (o, &x) in out_col.iter_mut().zip(a_col) {
-                *o = -x * bkc;
-            }
-        }
-        for (a_col, &bkc) in terms {
-            for (o, &x) in out_col.iter_mut().zip(a_col) {
-                *o -= x * bkc;
+        // column axpys (the rows are independent lanes); the entries of `b` between joints on
+        // different branches are exact zeros (Featherstone 2008, RBDA §6.5) and add nothing
+        out_col.fill(0.0);
+        for (a_col, &bkc) in a.chunks_exact(n).zip(b_col) {
+            if bkc != 0.0 {
+                for (o, &x) in out_col.iter_mut().zip(a_col) {
+                    *o -= x * bkc;
+                }
             }
         }
     }
@@ -269,6 +267,7 @@ pub fn aba_derivatives<'d>(
     check_vector("tau", tau, model.nv)?;
     if model.has_mimic {
         aba_pass(model, data, q, v, tau)?;
+        data.prepare_mass_matrix(model);
         let Data {
             derivatives: ws,
             ddq,

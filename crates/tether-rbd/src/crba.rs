@@ -18,15 +18,19 @@
 //! A free-flyer joint's world subspace is the 6×6 motion transform `⁰X_i`, and `⁰X_iᵀ F` is the
 //! world force `F` expressed in body `i` (its generalised force).
 //!
-//! No contiguous-subtree numbering is needed. Mimic joints (`q̇_i = g_i q̇_m`): with the
-//! coordinate map `G` (`q̇_joints = G q̇`), `M = Gᵀ M_joints G`, accumulated entry by entry
-//! (`⁰S_i` carries the factor `g_i`). Armature is added on the diagonal (`g_i² armature_i` for a
-//! mimic joint). The full symmetric matrix is returned: without mimic joints the pass writes the
-//! upper triangle (`j` above `i`) and copies it to the lower one at the end; with them it adds
-//! every pair into both triangles. A chain of revolute joints about coordinate axes without mimic
-//! joints (the usual arm) takes a dedicated pass: every lower body is an ancestor, so each entry
-//! `⁰S_jᵀ F` is written once into both triangles (armature on the diagonal) with no zero fill,
-//! triangle copy or per-joint dispatch in the backward pass.
+//! Cost O(n d) for `n` bodies at depth at most `d` (RBDA §6.5): the pair `(j, i)` is visited only
+//! for `j` an ancestor of `i`, walking the parents of `i`; every other entry, between joints on
+//! different branches, is zero and is not touched (the matrix is zeroed once per model and
+//! [`Data`], see `Data::prepare_mass_matrix`). No contiguous-subtree numbering is needed.
+//!
+//! Mimic joints (`q̇_i = g_i q̇_m`): with the coordinate map `G` (`q̇_joints = G q̇`),
+//! `M = Gᵀ M_joints G`, accumulated entry by entry (`⁰S_i` carries the factor `g_i`). Armature is
+//! added on the diagonal (`g_i² armature_i` for a mimic joint). The full symmetric matrix is
+//! returned: each pair is written into both triangles, set once without mimic joints, added with
+//! them (several pairs land on one entry; the matrix is zeroed first). A chain of revolute joints
+//! about coordinate axes without mimic joints (the usual arm) takes a dedicated pass: every lower
+//! body is an ancestor, so each entry `⁰S_jᵀ F` is written once into both triangles (armature on
+//! the diagonal) with no per-joint dispatch in the backward pass.
 
 use nalgebra::{DMatrix, Matrix3, Vector3, Vector6};
 
@@ -111,10 +115,10 @@ pub(crate) fn unit_motion(world_from_body: &Se3, k: usize) -> Vector6<f64> {
     world_from_body.act_motion(&e)
 }
 
-/// Writes `⁰S_jᵀ f` for every ancestor `j` of body `i` into column `col` of `m`: the upper
-/// triangle only (`=`, each entry once) when `mimic` is false (then `idx_v` increases along every
-/// path, so the rows are above `col`); otherwise added into both triangles (a mimic joint shares its
-/// velocity index, so several pairs land on one entry).
+/// Writes `⁰S_jᵀ f` for every ancestor `j` of body `i` into column `col` of `m` and its
+/// transpose into row `col`: `=` (each entry once) when `mimic` is false; otherwise added (a mimic
+/// joint shares its velocity index, so several pairs land on one entry). `chain`: `parent(j) =
+/// j − 1` for every body.
 #[inline(always)]
 fn add_ancestors(
     model: &Model,
@@ -141,6 +145,18 @@ fn add_ancestors(
     }
 }
 
+/// `m[(row, col)]` and `m[(col, row)]` set to (or, if `add`, increased by) `val`.
+#[inline(always)]
+fn put_pair(m: &mut DMatrix<f64>, row: usize, col: usize, val: f64, add: bool) {
+    if add {
+        m[(row, col)] += val;
+        m[(col, row)] += val;
+    } else {
+        m[(row, col)] = val;
+        m[(col, row)] = val;
+    }
+}
+
 /// The entries of the pair (ancestor `j`, column `col`); see [`add_ancestors`].
 #[inline(always)]
 fn add_pair(
@@ -157,21 +173,10 @@ fn add_pair(
     if model.joint_nv[j] == 6 {
         let fb = o[j].act_inv_force(f);
         for r in 0..6 {
-            if mimic {
-                m[(ivj + r, col)] += fb[r];
-                m[(col, ivj + r)] += fb[r];
-            } else {
-                m[(ivj + r, col)] = fb[r];
-            }
+            put_pair(m, ivj + r, col, fb[r], mimic);
         }
     } else {
-        let val = sw[j].dot(f);
-        if mimic {
-            m[(ivj, col)] += val;
-            m[(col, ivj)] += val;
-        } else {
-            m[(ivj, col)] = val;
-        }
+        put_pair(m, ivj, col, sw[j].dot(f), mimic);
     }
 }
 
@@ -195,6 +200,8 @@ fn aligned_chain(model: &Model) -> bool {
 /// the armature on the diagonal (every entry is written, so no zero fill or triangle copy).
 fn chain_pass(model: &Model, data: &mut Data, q: &[f64]) {
     let nb = model.parents.len() - 1;
+    // every entry is written below: none is stale for this model
+    data.mass_pattern = model.structure_id;
     let Data {
         ar: sw,
         crb,
@@ -251,6 +258,7 @@ pub(crate) fn crba_pass(model: &Model, data: &mut Data, q: &[f64]) {
         return;
     }
     let nb = model.parents.len() - 1;
+    data.prepare_mass_matrix(model);
     let Data {
         o,
         ar: sw,
@@ -281,8 +289,6 @@ pub(crate) fn crba_pass(model: &Model, data: &mut Data, q: &[f64]) {
         }
         o[i] = oi;
     }
-    // (slice fill: a plain memset, unlike the element-wise matrix fill)
-    m.as_mut_slice().fill(0.0);
     let mimic = model.has_mimic;
     let chain = (1..=nb).all(|i| model.parents[i] + 1 == i);
     // Composite inertia of child `i + 1` when `parent(i + 1) = i` (a chain), kept in registers
@@ -296,16 +302,30 @@ pub(crate) fn crba_pass(model: &Model, data: &mut Data, q: &[f64]) {
         if model.joint_nv[i] == 6 {
             for k in 0..6 {
                 let f = yc.apply(&unit_motion(&o[i], k));
+                // the upper triangle of the block and its mirror image (exactly symmetric)
                 let fb = o[i].act_inv_force(&f);
-                for r in 0..6 {
-                    m[(ivi + r, ivi + k)] += fb[r];
+                for r in 0..k {
+                    put_pair(m, ivi + r, ivi + k, fb[r], mimic);
+                }
+                if mimic {
+                    m[(ivi + k, ivi + k)] += fb[k];
+                } else {
+                    m[(ivi + k, ivi + k)] = fb[k];
                 }
                 add_ancestors(model, o, sw, i, &f, ivi + k, mimic, chain, m);
             }
+            let g = model.multipliers[i];
+            m[(ivi, ivi)] += g * g * model.props[i].armature;
         } else {
             let s = sw[i];
             let f = yc.apply(&s);
-            m[(ivi, ivi)] += s.dot(&f);
+            let g = model.multipliers[i];
+            let diagonal = s.dot(&f) + g * g * model.props[i].armature;
+            if mimic {
+                m[(ivi, ivi)] += diagonal;
+            } else {
+                m[(ivi, ivi)] = diagonal;
+            }
             add_ancestors(model, o, sw, i, &f, ivi, mimic, chain, m);
         }
         let p = model.parents[i];
@@ -315,23 +335,6 @@ pub(crate) fn crba_pass(model: &Model, data: &mut Data, q: &[f64]) {
             } else {
                 crb[p].add(&yc);
             }
-        }
-    }
-    if !mimic {
-        // lower triangle from the upper one
-        let nv = m.nrows();
-        for c in 1..nv {
-            for r in 0..c {
-                m[(c, r)] = m[(r, c)];
-            }
-        }
-    }
-    for i in 1..=nb {
-        let arm = model.props[i].armature;
-        if arm != 0.0 {
-            let g = model.multipliers[i];
-            let iv = model.idx_v[i];
-            m[(iv, iv)] += g * g * arm;
         }
     }
 }
@@ -358,7 +361,7 @@ mod tests {
     use super::*;
     use crate::model::{BodyId, JointKind, JointProperties, Mimic, ModelBuilder};
     use crate::rnea::rnea;
-    use nalgebra::Isometry3;
+    use nalgebra::{Isometry3, Unit};
 
     #[test]
     fn two_link_closed_form_and_armature() {
@@ -540,5 +543,80 @@ mod tests {
             assert!((col - m.column(j)).norm() < 1e-12, "column {j}");
         }
         assert_eq!(m, m.transpose());
+    }
+
+    /// `M` column by column from RNEA: `M e_j = rnea(q, 0, e_j) − rnea(q, 0, 0)`.
+    fn mass_matrix_from_rnea(model: &Model, q: &[f64]) -> DMatrix<f64> {
+        let mut data = Data::new(model);
+        let zero = vec![0.0; model.nv()];
+        let g0 = rnea(model, &mut data, q, &zero, &zero).unwrap().clone();
+        let mut m = DMatrix::zeros(model.nv(), model.nv());
+        for j in 0..model.nv() {
+            let mut e = zero.clone();
+            e[j] = 1.0;
+            let col = rnea(model, &mut data, q, &zero, &e).unwrap() - &g0;
+            m.set_column(j, &col);
+        }
+        m
+    }
+
+    #[test]
+    fn bundled_trees_match_rnea_columns() {
+        let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/");
+        let humanoid =
+            Model::from_urdf_file_with_free_flyer(format!("{dir}humanoid.urdf")).unwrap();
+        let tree = Model::from_urdf_file(format!("{dir}binary_tree384.urdf")).unwrap();
+        for model in [humanoid, tree] {
+            let mut q = model.neutral_configuration();
+            for (k, x) in q.iter_mut().enumerate() {
+                *x += 0.3 * (k as f64 * 0.7).sin();
+            }
+            let q = model
+                .integrate(q.as_slice(), &vec![0.0; model.nv()], 0.0)
+                .unwrap();
+            let expected = mass_matrix_from_rnea(&model, q.as_slice());
+            let mut data = Data::new(&model);
+            // twice: the second call writes into the matrix of the first
+            for _ in 0..2 {
+                let m = crba(&model, &mut data, q.as_slice()).unwrap();
+                let scale = expected.abs().max();
+                assert!(
+                    (m - &expected).abs().max() < 1e-12 * scale,
+                    "{}",
+                    model.name()
+                );
+                assert_eq!(m, &m.transpose());
+            }
+        }
+    }
+
+    #[test]
+    fn data_of_another_structure_gives_the_same_matrix() {
+        // a chain and a tree of three bodies: one `Data` fits both (same sizes)
+        let axis = || JointKind::Revolute {
+            axis: Unit::new_normalize(Vector3::new(0.3, -0.5, 1.0)),
+        };
+        let inertia = Inertia::new(1.2, Vector3::new(0.1, 0.2, 0.0), Matrix3::identity() * 0.02);
+        let x = Isometry3::translation(0.2, 0.1, 0.3);
+        let build = |tree: bool| {
+            let mut b = ModelBuilder::new("three");
+            let b1 = b
+                .add_body(BodyId(0), "j1", axis(), x, inertia, "b1")
+                .unwrap();
+            let b2 = b.add_body(b1, "j2", axis(), x, inertia, "b2").unwrap();
+            let p3 = if tree { b1 } else { b2 };
+            b.add_body(p3, "j3", axis(), x, inertia, "b3").unwrap();
+            b.build().unwrap()
+        };
+        let (chain, tree) = (build(false), build(true));
+        let q = [0.4, -0.7, 1.1];
+        let fresh = crba(&tree, &mut Data::new(&tree), &q).unwrap().clone();
+        assert_eq!(fresh[(1, 2)], 0.0);
+        let mut data = Data::new(&chain);
+        assert_ne!(crba(&chain, &mut data, &q).unwrap()[(1, 2)], 0.0);
+        assert_eq!(crba(&tree, &mut data, &q).unwrap(), &fresh);
+        // rnea_derivatives writes the same matrix
+        crate::rnea_derivatives(&chain, &mut data, &q, &q, &q).unwrap();
+        assert_eq!(crba(&tree, &mut data, &q).unwrap(), &fresh);
     }
 }

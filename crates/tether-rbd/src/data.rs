@@ -32,6 +32,10 @@ pub struct Data {
     pub(crate) nle: DVector<f64>,
     pub(crate) g: DVector<f64>,
     pub(crate) mass_matrix: DMatrix<f64>,
+    /// `structure_id` of a model without mimic joints for which `mass_matrix` is known to be zero
+    /// at every pair of joints of which neither is an ancestor of the other (0: not known). Such a
+    /// model's CRBA writes only the other entries (see [`Data::prepare_mass_matrix`]).
+    pub(crate) mass_pattern: u64,
     /// Composite rigid-body inertias (CRBA).
     pub(crate) crb: Vec<OriginInertia>,
     /// Articulated inertias, bias forces, velocity-product accelerations (ABA).
@@ -73,6 +77,11 @@ impl Data {
             nle: DVector::zeros(nv),
             g: DVector::zeros(nv),
             mass_matrix: DMatrix::zeros(nv, nv),
+            mass_pattern: if model.has_mimic {
+                0
+            } else {
+                model.structure_id
+            },
             crb: vec![OriginInertia::zero(); n],
             ia: vec![Matrix6::zeros(); n],
             pa: z6.clone(),
@@ -111,6 +120,22 @@ impl Data {
     /// mimic joints, [`crate::aba`] and [`crate::aba_derivatives`].
     pub fn mass_matrix(&self) -> &DMatrix<f64> {
         &self.mass_matrix
+    }
+
+    /// Readies `mass_matrix` for a pass that writes (`=`) every entry of `model`'s pairs of joints
+    /// of which one is an ancestor of the other (diagonal included) and no other entry: zeroes it
+    /// unless it already holds zeros off those pairs for this model's structure, the case of every
+    /// call after the first on one model (Featherstone 2008, RBDA §6.5: the other entries are the
+    /// branch-induced zeros). A model with mimic joints sums several pairs into one entry, so its
+    /// matrix is zeroed on every call.
+    pub(crate) fn prepare_mass_matrix(&mut self, model: &Model) {
+        if model.has_mimic {
+            self.mass_matrix.as_mut_slice().fill(0.0);
+            self.mass_pattern = 0;
+        } else if self.mass_pattern != model.structure_id {
+            self.mass_matrix.as_mut_slice().fill(0.0);
+            self.mass_pattern = model.structure_id;
+        }
     }
 
     /// Checks that this `Data` was made for a model of `model`'s size.

@@ -149,6 +149,9 @@ pub struct Model {
     pub(crate) multipliers: Vec<f64>,
     pub(crate) offsets: Vec<f64>,
     pub(crate) has_mimic: bool,
+    /// Identifies the tree structure: unique per [`ModelBuilder::build`], shared by clones (which
+    /// keep the structure). See `Data::mass_pattern`.
+    pub(crate) structure_id: u64,
     pub(crate) frames: Vec<Frame>,
     /// `body_from_frame` of each frame as rotation matrix + translation.
     pub(crate) frame_placements_se3: Vec<Se3>,

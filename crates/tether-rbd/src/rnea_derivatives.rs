@@ -260,8 +260,8 @@ fn put<const ADD: bool>(m: &mut [f64], nv: usize, r: usize, c: usize, x: f64) {
 }
 
 /// The backward pass (module documentation) from the forward pass in `ws`: `ws.dtau_dq`,
-/// `ws.dtau_dv` and, if `MASS`, `mass` (= M, armature included; untouched otherwise). Leaves the
-/// composite sums in `ws`.
+/// `ws.dtau_dv` and, if `MASS`, `mass` (= M, armature included; untouched otherwise), which must
+/// have been readied by `Data::prepare_mass_matrix`. Leaves the composite sums in `ws`.
 pub(crate) fn derivatives_backward<const ADD: bool, const MASS: bool>(
     model: &Model,
     ws: &mut DerivativesWorkspace,
@@ -291,12 +291,10 @@ pub(crate) fn derivatives_backward<const ADD: bool, const MASS: bool>(
     // 0..col_start(k), and every entry is written once.
     let chain = !ADD && (1..=nb).all(|i| model.parents[i] + 1 == i);
     if !chain {
-        // pairs of unrelated joints stay zero; with mimic joints every entry is a sum
+        // pairs of unrelated joints stay zero; with mimic joints every entry is a sum (`mass` is
+        // readied by the caller, `Data::prepare_mass_matrix`)
         dq.fill(0.0);
         dv.fill(0.0);
-        if MASS {
-            mm.fill(0.0);
-        }
     }
     for k in (1..=nb).rev() {
         let yk = ycrb[k];
@@ -404,6 +402,7 @@ pub(crate) fn rnea_derivatives_pass(
     a: &[f64],
     f_ext: Option<&[Vector6<f64>]>,
 ) {
+    data.prepare_mass_matrix(model);
     let ws = &mut data.derivatives;
     derivatives_forward(model, ws, q, v, a, f_ext);
     if model.has_mimic {

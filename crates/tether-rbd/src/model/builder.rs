@@ -2,6 +2,7 @@
 //! tree once in [`ModelBuilder::build`] and precomputes the per-joint constants of the passes.
 
 use std::collections::HashMap;
+use std::sync::atomic::{AtomicU64, Ordering};
 
 use nalgebra::{Isometry3, Vector3, Vector6};
 
@@ -11,6 +12,9 @@ use super::{
 use crate::joint::JointModel;
 use crate::spatial::{Inertia, OriginInertia, Se3};
 use crate::RbdError;
+
+/// The next `Model::structure_id` (0 is never handed out: it means "no model").
+static NEXT_STRUCTURE_ID: AtomicU64 = AtomicU64::new(1);
 
 /// How strictly [`ModelBuilder::build`] checks body inertias.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -457,6 +461,7 @@ impl ModelBuilder {
             origin_inertias,
             props: self.props,
             has_mimic: self.mimics.iter().any(Option::is_some),
+            structure_id: NEXT_STRUCTURE_ID.fetch_add(1, Ordering::Relaxed),
             mimics: self.mimics,
             subspaces,
             idx_q,
