@@ -41,6 +41,7 @@
 
 use nalgebra::{DMatrix, Matrix3, Vector3, Vector6};
 
+use crate::branch_zeros::put;
 use crate::data::Data;
 use crate::dynamics_workspace::{column_scale, world_subspace, DynamicsWorkspace};
 use crate::kinematics::local_placement;
@@ -117,7 +118,8 @@ fn backward_pass(model: &Model, ws: &mut DynamicsWorkspace) {
 /// The entries `C[k, i]` and `C[i, k]` for every joint `i` and ancestor `k`.
 fn assemble(model: &Model, ws: &mut DynamicsWorkspace) {
     let c = &mut ws.coriolis;
-    c.fill(0.0);
+    // with mimic joints several joints add into one entry; without, each entry is set once
+    let add = ws.coriolis_zeros.prepare(model, c.as_mut_slice());
     for i in 1..=model.nbodies() {
         let ic = &ws.inertia_subtree[i];
         let (upper, lower) = (&ws.b_upper[i], &ws.b_lower[i]);
@@ -139,11 +141,12 @@ fn assemble(model: &Model, ws: &mut DynamicsWorkspace) {
                 for r in 0..model.joint_nv[k] {
                     let gk = model.idx_v[k] + r;
                     let sk = ws.s_world[k].column(r);
-                    c[(gk, gi)] += scale * sk.dot(&f_col);
+                    put(&mut c[(gk, gi)], scale * sk.dot(&f_col), add);
                     if k != i {
                         let dsk = ws.ds_world[k].column(r);
                         let sk_ang = sk.fixed_rows::<3>(3);
-                        c[(gi, gk)] += scale * (f_row_ds.dot(&dsk) + f_row_s.dot(&sk_ang));
+                        let val = scale * (f_row_ds.dot(&dsk) + f_row_s.dot(&sk_ang));
+                        put(&mut c[(gi, gk)], val, add);
                     }
                 }
                 k = model.parents[k];

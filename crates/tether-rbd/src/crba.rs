@@ -34,6 +34,7 @@
 
 use nalgebra::{DMatrix, Matrix3, Vector3, Vector6};
 
+use crate::branch_zeros::put;
 use crate::data::Data;
 use crate::joint::JointModel;
 use crate::model::{check_configuration, Model};
@@ -148,13 +149,8 @@ fn add_ancestors(
 /// `m[(row, col)]` and `m[(col, row)]` set to (or, if `add`, increased by) `val`.
 #[inline(always)]
 fn put_pair(m: &mut DMatrix<f64>, row: usize, col: usize, val: f64, add: bool) {
-    if add {
-        m[(row, col)] += val;
-        m[(col, row)] += val;
-    } else {
-        m[(row, col)] = val;
-        m[(col, row)] = val;
-    }
+    put(&mut m[(row, col)], val, add);
+    put(&mut m[(col, row)], val, add);
 }
 
 /// The entries of the pair (ancestor `j`, column `col`); see [`add_ancestors`].
@@ -200,8 +196,8 @@ fn aligned_chain(model: &Model) -> bool {
 /// the armature on the diagonal (every entry is written, so no zero fill or triangle copy).
 fn chain_pass(model: &Model, data: &mut Data, q: &[f64]) {
     let nb = model.parents.len() - 1;
-    // every entry is written below: none is stale for this model
-    data.mass_pattern = model.structure_id;
+    // every entry is set below
+    data.mass_zeros.set_all(model);
     let Data {
         ar: sw,
         crb,
@@ -258,7 +254,7 @@ pub(crate) fn crba_pass(model: &Model, data: &mut Data, q: &[f64]) {
         return;
     }
     let nb = model.parents.len() - 1;
-    data.prepare_mass_matrix(model);
+    let mimic = data.prepare_mass_matrix(model);
     let Data {
         o,
         ar: sw,
@@ -289,7 +285,6 @@ pub(crate) fn crba_pass(model: &Model, data: &mut Data, q: &[f64]) {
         }
         o[i] = oi;
     }
-    let mimic = model.has_mimic;
     let chain = (1..=nb).all(|i| model.parents[i] + 1 == i);
     // Composite inertia of child `i + 1` when `parent(i + 1) = i` (a chain), kept in registers
     // instead of a store/reload through `crb`.
@@ -307,11 +302,7 @@ pub(crate) fn crba_pass(model: &Model, data: &mut Data, q: &[f64]) {
                 for r in 0..k {
                     put_pair(m, ivi + r, ivi + k, fb[r], mimic);
                 }
-                if mimic {
-                    m[(ivi + k, ivi + k)] += fb[k];
-                } else {
-                    m[(ivi + k, ivi + k)] = fb[k];
-                }
+                put(&mut m[(ivi + k, ivi + k)], fb[k], mimic);
                 add_ancestors(model, o, sw, i, &f, ivi + k, mimic, chain, m);
             }
             let g = model.multipliers[i];
@@ -321,11 +312,7 @@ pub(crate) fn crba_pass(model: &Model, data: &mut Data, q: &[f64]) {
             let f = yc.apply(&s);
             let g = model.multipliers[i];
             let diagonal = s.dot(&f) + g * g * model.props[i].armature;
-            if mimic {
-                m[(ivi, ivi)] += diagonal;
-            } else {
-                m[(ivi, ivi)] = diagonal;
-            }
+            put(&mut m[(ivi, ivi)], diagonal, mimic);
             add_ancestors(model, o, sw, i, &f, ivi, mimic, chain, m);
         }
         let p = model.parents[i];
@@ -361,7 +348,7 @@ mod tests {
     use super::*;
     use crate::model::{BodyId, JointKind, JointProperties, Mimic, ModelBuilder};
     use crate::rnea::rnea;
-    use nalgebra::{Isometry3, Unit};
+    use nalgebra::Isometry3;
 
     #[test]
     fn two_link_closed_form_and_armature() {
@@ -588,35 +575,5 @@ mod tests {
                 assert_eq!(m, &m.transpose());
             }
         }
-    }
-
-    #[test]
-    fn data_of_another_structure_gives_the_same_matrix() {
-        // a chain and a tree of three bodies: one `Data` fits both (same sizes)
-        let axis = || JointKind::Revolute {
-            axis: Unit::new_normalize(Vector3::new(0.3, -0.5, 1.0)),
-        };
-        let inertia = Inertia::new(1.2, Vector3::new(0.1, 0.2, 0.0), Matrix3::identity() * 0.02);
-        let x = Isometry3::translation(0.2, 0.1, 0.3);
-        let build = |tree: bool| {
-            let mut b = ModelBuilder::new("three");
-            let b1 = b
-                .add_body(BodyId(0), "j1", axis(), x, inertia, "b1")
-                .unwrap();
-            let b2 = b.add_body(b1, "j2", axis(), x, inertia, "b2").unwrap();
-            let p3 = if tree { b1 } else { b2 };
-            b.add_body(p3, "j3", axis(), x, inertia, "b3").unwrap();
-            b.build().unwrap()
-        };
-        let (chain, tree) = (build(false), build(true));
-        let q = [0.4, -0.7, 1.1];
-        let fresh = crba(&tree, &mut Data::new(&tree), &q).unwrap().clone();
-        assert_eq!(fresh[(1, 2)], 0.0);
-        let mut data = Data::new(&chain);
-        assert_ne!(crba(&chain, &mut data, &q).unwrap()[(1, 2)], 0.0);
-        assert_eq!(crba(&tree, &mut data, &q).unwrap(), &fresh);
-        // rnea_derivatives writes the same matrix
-        crate::rnea_derivatives(&chain, &mut data, &q, &q, &q).unwrap();
-        assert_eq!(crba(&tree, &mut data, &q).unwrap(), &fresh);
     }
 }

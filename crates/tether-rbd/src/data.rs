@@ -4,6 +4,7 @@
 
 use nalgebra::{DMatrix, DVector, Isometry3, Matrix6, Vector6};
 
+use crate::branch_zeros::BranchZeros;
 use crate::model::{BodyId, Model};
 use crate::spatial::{OriginInertia, Se3};
 use crate::RbdError;
@@ -32,10 +33,10 @@ pub struct Data {
     pub(crate) nle: DVector<f64>,
     pub(crate) g: DVector<f64>,
     pub(crate) mass_matrix: DMatrix<f64>,
-    /// `structure_id` of a model without mimic joints for which `mass_matrix` is known to be zero
-    /// at every pair of joints of which neither is an ancestor of the other (0: not known). Such a
-    /// model's CRBA writes only the other entries (see [`Data::prepare_mass_matrix`]).
-    pub(crate) mass_pattern: u64,
+    /// The branch zeros `mass_matrix` holds (`branch_zeros.rs`).
+    pub(crate) mass_zeros: BranchZeros,
+    /// The support of one body (`Model::support`), for the passes of frame quantities.
+    pub(crate) path: Vec<usize>,
     /// Composite rigid-body inertias (CRBA).
     pub(crate) crb: Vec<OriginInertia>,
     /// Articulated inertias, bias forces, velocity-product accelerations (ABA).
@@ -77,11 +78,8 @@ impl Data {
             nle: DVector::zeros(nv),
             g: DVector::zeros(nv),
             mass_matrix: DMatrix::zeros(nv, nv),
-            mass_pattern: if model.has_mimic {
-                0
-            } else {
-                model.structure_id
-            },
+            mass_zeros: BranchZeros::of_zeros(model),
+            path: vec![0; n],
             crb: vec![OriginInertia::zero(); n],
             ia: vec![Matrix6::zeros(); n],
             pa: z6.clone(),
@@ -122,20 +120,12 @@ impl Data {
         &self.mass_matrix
     }
 
-    /// Readies `mass_matrix` for a pass that writes (`=`) every entry of `model`'s pairs of joints
-    /// of which one is an ancestor of the other (diagonal included) and no other entry: zeroes it
-    /// unless it already holds zeros off those pairs for this model's structure, the case of every
-    /// call after the first on one model (Featherstone 2008, RBDA §6.5: the other entries are the
-    /// branch-induced zeros). A model with mimic joints sums several pairs into one entry, so its
-    /// matrix is zeroed on every call.
-    pub(crate) fn prepare_mass_matrix(&mut self, model: &Model) {
-        if model.has_mimic {
-            self.mass_matrix.as_mut_slice().fill(0.0);
-            self.mass_pattern = 0;
-        } else if self.mass_pattern != model.structure_id {
-            self.mass_matrix.as_mut_slice().fill(0.0);
-            self.mass_pattern = model.structure_id;
-        }
+    /// Readies `mass_matrix` for a pass of `model` that writes the entries of its pairs of joints
+    /// of which one is an ancestor of the other and no other entry ([`BranchZeros::prepare`]);
+    /// `true`: the pass adds into them (mimic joints).
+    pub(crate) fn prepare_mass_matrix(&mut self, model: &Model) -> bool {
+        self.mass_zeros
+            .prepare(model, self.mass_matrix.as_mut_slice())
     }
 
     /// Checks that this `Data` was made for a model of `model`'s size.

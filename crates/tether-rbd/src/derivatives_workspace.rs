@@ -10,6 +10,7 @@
 
 use nalgebra::{DMatrix, Matrix3, Matrix6, Vector3, Vector6};
 
+use crate::branch_zeros::BranchZeros;
 use crate::model::Model;
 use crate::spatial::{OriginInertia, Se3};
 
@@ -57,6 +58,9 @@ pub(crate) struct DerivativesWorkspace {
     /// Results, nv × nv: `∂τ/∂q`, `∂τ/∂q̇`, `∂q̈/∂q`, `∂q̈/∂q̇`, `M⁻¹`.
     pub dtau_dq: DMatrix<f64>,
     pub dtau_dv: DMatrix<f64>,
+    /// The branch zeros `dtau_dq` and `dtau_dv` hold (`branch_zeros.rs`).
+    pub dtau_dq_zeros: BranchZeros,
+    pub dtau_dv_zeros: BranchZeros,
     pub ddq_dq: DMatrix<f64>,
     pub ddq_dv: DMatrix<f64>,
     pub minv: DMatrix<f64>,
@@ -95,6 +99,8 @@ impl DerivativesWorkspace {
             da_dv: c6,
             dtau_dq: zm.clone(),
             dtau_dv: zm.clone(),
+            dtau_dq_zeros: BranchZeros::of_zeros(model),
+            dtau_dv_zeros: BranchZeros::of_zeros(model),
             ddq_dq: zm.clone(),
             ddq_dv: zm.clone(),
             minv: zm,

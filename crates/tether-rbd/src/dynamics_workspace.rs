@@ -7,6 +7,7 @@
 
 use nalgebra::{DMatrix, Matrix3, Matrix6, Vector6};
 
+use crate::branch_zeros::BranchZeros;
 use crate::model::Model;
 use crate::spatial::{OriginInertia, Se3};
 
@@ -46,6 +47,10 @@ pub(crate) struct DynamicsWorkspace {
     pub torque_regressor: DMatrix<f64>,
     /// Result of `slotine_li_regressor`, nv × 10·nbodies.
     pub slotine_li_regressor: DMatrix<f64>,
+    /// The branch zeros each of the three results holds (`branch_zeros.rs`).
+    pub coriolis_zeros: BranchZeros,
+    pub torque_regressor_zeros: BranchZeros,
+    pub slotine_li_zeros: BranchZeros,
 }
 
 impl DynamicsWorkspace {
@@ -72,6 +77,9 @@ impl DynamicsWorkspace {
             coriolis: DMatrix::zeros(nv, nv),
             torque_regressor: DMatrix::zeros(nv, np),
             slotine_li_regressor: DMatrix::zeros(nv, np),
+            coriolis_zeros: BranchZeros::of_zeros(model),
+            torque_regressor_zeros: BranchZeros::of_zeros(model),
+            slotine_li_zeros: BranchZeros::of_zeros(model),
         }
     }
 }

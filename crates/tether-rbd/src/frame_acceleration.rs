@@ -7,13 +7,14 @@
 //! acceleration, RBDA ch. 2; Pinocchio `getFrameClassicalAcceleration`): `a_classical = (a + ω × v, α)`, i.e. the linear part is `d/dt` of the world
 //! velocity of the frame origin, the angular part `ω̇`. `Local`: frame axes;
 //! `LocalWorldAligned`: both parts rotated to world axes by `R_f`. Then
-//! `a_classical = J q̈ + J̇ q̇` in the `LocalWorldAligned` convention.
+//! `a_classical = J q̈ + J̇ q̇` in the `LocalWorldAligned` convention. The forward pass runs over
+//! the frame's support only (the bodies whose joints move it).
 
 use nalgebra::{Vector3, Vector6};
 
 use crate::data::Data;
 use crate::jacobian::ReferenceFrame;
-use crate::kinematics::kinematics_pass;
+use crate::kinematics::kinematics_pass_over;
 use crate::model::{check_configuration, check_frame, check_vector, FrameId, Model};
 use crate::RbdError;
 
@@ -38,8 +39,12 @@ pub fn frame_classical_acceleration(
     check_vector("v", v, model.nv)?;
     check_vector("a", a, model.nv)?;
     check_frame(model, frame)?;
-    kinematics_pass(
+    // the forward pass over the frame's support only (the other bodies do not move it)
+    let body = model.frames[frame.0].body.0;
+    let n = model.support(body, &mut data.path);
+    kinematics_pass_over(
         model,
+        data.path[..n].iter().rev().copied(),
         q,
         Some(v),
         Some(a),
@@ -48,7 +53,6 @@ pub fn frame_classical_acceleration(
         &mut data.vr,
         &mut data.ar,
     );
-    let body = model.frames[frame.0].body.0;
     let x = &model.frame_placements_se3[frame.0];
     let vf = x.act_inv_motion(&data.vr[body]);
     let af = x.act_inv_motion(&data.ar[body]);

@@ -8,7 +8,7 @@
 //!   `J_ang = J_w,ang` (for a revolute joint with world axis `a` at `p_j`: `a × (p_f − p_j)`);
 //! - `Local` (frame origin, frame axes): `R_fᵀ` applied to both parts of the above.
 //!
-//! `frame_jacobian` computes the world placements of bodies `1..=body` (no velocities; the
+//! `frame_jacobian` computes the world placements of the frame's support only (no velocities; the
 //! joint rotation about a coordinate axis is applied to the columns, see `world_placement.rs`) and
 //! then each column directly from the joint's world axis `a = R_j S_j,ang` and origin `p_j`:
 //! `(a × (p_f − p_j), a)` for a revolute joint, `(R_j S_j,lin, 0)` for a prismatic one.
@@ -30,7 +30,7 @@ use nalgebra::{DMatrix, Matrix3, Vector3, Vector6};
 
 use crate::data::Data;
 use crate::joint::JointModel;
-use crate::kinematics::kinematics_pass;
+use crate::kinematics::kinematics_pass_over;
 use crate::model::{check_configuration, check_frame, check_vector, FrameId, Model};
 use crate::spatial::{motion_cross, Se3};
 use crate::world_placement::world_placement;
@@ -115,20 +115,15 @@ pub fn frame_jacobian(
     check_frame(model, frame)?;
     check_matrix("jac", jac, 6, model.nv)?;
     let body = model.frames[frame.0].body.0;
-    // World placements of bodies 1..=body: the frame's support is among them (parent(i) < i).
+    // World placements of the frame's support only, base to frame, each from its parent's (the
+    // previous one, kept in registers).
+    let n = model.support(body, &mut data.path);
     let o = &mut data.o;
     o[0] = Se3::identity();
-    // placement of body `i − 1`, the parent of `i` in a chain, kept in registers
     let mut prev = Se3::identity();
-    for i in 1..=body {
-        let p = model.parents[i];
-        let oi = if p + 1 == i {
-            world_placement(model, i, &prev, q)
-        } else {
-            world_placement(model, i, &o[p], q)
-        };
-        prev = oi;
-        o[i] = oi;
+    for &i in data.path[..n].iter().rev() {
+        prev = world_placement(model, i, &prev, q);
+        o[i] = prev;
     }
     let ob = &o[body];
     let fp = &model.frame_placements_se3[frame.0];
@@ -214,8 +209,11 @@ pub fn frame_jacobian_time_variation(
     check_vector("v", v, model.nv)?;
     check_frame(model, frame)?;
     check_matrix("djac", djac, 6, model.nv)?;
-    kinematics_pass(
+    let body = model.frames[frame.0].body.0;
+    let n = model.support(body, &mut data.path);
+    kinematics_pass_over(
         model,
+        data.path[..n].iter().rev().copied(),
         q,
         Some(v),
         None,
@@ -224,7 +222,6 @@ pub fn frame_jacobian_time_variation(
         &mut data.vr,
         &mut data.ar,
     );
-    let body = model.frames[frame.0].body.0;
     let of: Se3 = data.o[body].compose(&model.frame_placements_se3[frame.0]);
     let rt = of.rot.transpose();
     let (vb_lin, w_body) = parts(&data.o[body].act_motion(&data.vr[body]));

@@ -70,6 +70,23 @@ pub(crate) fn kinematics_pass(
     vel: &mut [Vector6<f64>],
     acc: &mut [Vector6<f64>],
 ) {
+    kinematics_pass_over(model, 1..model.parents.len(), q, v, a, li, o, vel, acc);
+}
+
+/// [`kinematics_pass`] over the given bodies only, in an order where each parent comes before
+/// its children (e.g. the support of one body, [`Model::support`], reversed); the other bodies'
+/// entries are left untouched.
+pub(crate) fn kinematics_pass_over(
+    model: &Model,
+    bodies: impl Iterator<Item = usize>,
+    q: &[f64],
+    v: Option<&[f64]>,
+    a: Option<&[f64]>,
+    li: &mut [Se3],
+    o: &mut [Se3],
+    vel: &mut [Vector6<f64>],
+    acc: &mut [Vector6<f64>],
+) {
     o[0] = Se3::identity();
     if v.is_some() {
         vel[0] = Vector6::zeros();
@@ -77,7 +94,7 @@ pub(crate) fn kinematics_pass(
     if a.is_some() {
         acc[0] = Vector6::zeros();
     }
-    for i in 1..model.parents.len() {
+    for i in bodies {
         let p = model.parents[i];
         let x = local_placement(model, i, q);
         o[i] = o[p].compose(&x);

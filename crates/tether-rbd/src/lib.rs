@@ -48,6 +48,7 @@
 
 mod aba;
 mod aba_derivatives;
+mod branch_zeros;
 mod cholesky;
 mod coriolis;
 mod crba;

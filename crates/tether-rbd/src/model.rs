@@ -149,8 +149,11 @@ pub struct Model {
     pub(crate) multipliers: Vec<f64>,
     pub(crate) offsets: Vec<f64>,
     pub(crate) has_mimic: bool,
+    /// `idx_q` of every free-flyer joint that is not a mimic joint (their quaternions are
+    /// checked in `check_configuration`).
+    pub(crate) free_flyer_q: Vec<usize>,
     /// Identifies the tree structure: unique per [`ModelBuilder::build`], shared by clones (which
-    /// keep the structure). See `Data::mass_pattern`.
+    /// keep the structure). See `branch_zeros.rs`.
     pub(crate) structure_id: u64,
     pub(crate) frames: Vec<Frame>,
     /// `body_from_frame` of each frame as rotation matrix + translation.
@@ -329,6 +332,22 @@ impl Model {
     }
 }
 
+impl Model {
+    /// Writes the support of body `b` (the bodies whose joints move it: `b`, `parent(b)`, … up to
+    /// a child of the universe) into `path` and returns their number; `path` has room for every
+    /// body.
+    pub(crate) fn support(&self, b: usize, path: &mut [usize]) -> usize {
+        let mut n = 0;
+        let mut j = b;
+        while j != 0 {
+            path[n] = j;
+            n += 1;
+            j = self.parents[j];
+        }
+        n
+    }
+}
+
 /// Checks the length and finiteness of a state vector.
 pub(crate) fn check_vector(what: &'static str, x: &[f64], expected: usize) -> Result<(), RbdError> {
     if x.len() != expected {
@@ -347,10 +366,8 @@ pub(crate) fn check_vector(what: &'static str, x: &[f64], expected: usize) -> Re
 /// Checks `q`: length, finiteness and the free-flyer quaternions.
 pub(crate) fn check_configuration(model: &Model, q: &[f64]) -> Result<(), RbdError> {
     check_vector("q", q, model.nq)?;
-    for i in 1..=model.nbodies() {
-        if model.mimics[i].is_none() && matches!(model.kinds[i], JointKind::FreeFlyer) {
-            check_quaternion(q, model.idx_q[i])?;
-        }
+    for &iq in &model.free_flyer_q {
+        check_quaternion(q, iq)?;
     }
     Ok(())
 }

@@ -36,6 +36,7 @@
 
 use nalgebra::{DMatrix, SVector, Vector3, Vector6};
 
+use crate::branch_zeros::put;
 use crate::data::Data;
 use crate::dynamics_workspace::{
     column_scale, world_subspace, DynamicsWorkspace, PARAMETERS_PER_BODY,
@@ -169,7 +170,8 @@ fn reference_pass(
 fn project_joint_torque(model: &Model, ws: &mut DynamicsWorkspace) {
     let nv = model.nv();
     let y = ws.torque_regressor.as_mut_slice();
-    y.fill(0.0);
+    // with mimic joints several joints add into one row; without, each entry is set once
+    let add = ws.torque_regressor_zeros.prepare(model, y);
     for i in 1..=model.nbodies() {
         let vel = &ws.vel[i];
         let acc = &ws.acc_ref[i];
@@ -204,7 +206,7 @@ fn project_joint_torque(model: &Model, ws: &mut DynamicsWorkspace) {
                 ];
                 let row = model.idx_v[j] + r;
                 for (k, ck) in c.iter().enumerate() {
-                    block[k * nv + row] += scale * ck;
+                    put(&mut block[k * nv + row], scale * ck, add);
                 }
             }
             j = model.parents[j];
@@ -217,7 +219,7 @@ fn project_joint_torque(model: &Model, ws: &mut DynamicsWorkspace) {
 /// `u = α − ½ V × W`.
 fn project_slotine_li(model: &Model, ws: &mut DynamicsWorkspace) {
     let y = &mut ws.slotine_li_regressor;
-    y.fill(0.0);
+    let add = ws.slotine_li_zeros.prepare(model, y.as_mut_slice());
     for i in 1..=model.nbodies() {
         let vel = &ws.vel[i];
         let w = &ws.vel_ref[i];
@@ -235,7 +237,7 @@ fn project_slotine_li(model: &Model, ws: &mut DynamicsWorkspace) {
                         * 0.5;
                 let row = model.idx_v[j] + r;
                 for k in 0..PARAMETERS_PER_BODY {
-                    y[(row, col0 + k)] += scale * coefficients[k];
+                    put(&mut y[(row, col0 + k)], scale * coefficients[k], add);
                 }
             }
             j = model.parents[j];

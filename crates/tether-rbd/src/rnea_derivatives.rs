@@ -281,6 +281,8 @@ pub(crate) fn derivatives_backward<const ADD: bool, const MASS: bool>(
         da_dv,
         dtau_dq,
         dtau_dv,
+        dtau_dq_zeros,
+        dtau_dv_zeros,
         ..
     } = ws;
     let dq = dtau_dq.as_mut_slice();
@@ -290,11 +292,14 @@ pub(crate) fn derivatives_backward<const ADD: bool, const MASS: bool>(
     // ancestor and is a velocity index, so the pairs of body k are its columns with columns
     // 0..col_start(k), and every entry is written once.
     let chain = !ADD && (1..=nb).all(|i| model.parents[i] + 1 == i);
-    if !chain {
+    if chain {
+        dtau_dq_zeros.set_all(model);
+        dtau_dv_zeros.set_all(model);
+    } else {
         // pairs of unrelated joints stay zero; with mimic joints every entry is a sum (`mass` is
         // readied by the caller, `Data::prepare_mass_matrix`)
-        dq.fill(0.0);
-        dv.fill(0.0);
+        dtau_dq_zeros.prepare(model, dq);
+        dtau_dv_zeros.prepare(model, dv);
     }
     for k in (1..=nb).rev() {
         let yk = ycrb[k];

@@ -445,6 +445,10 @@ impl ModelBuilder {
         inertias[0] = Inertia::zero();
         let origin_inertias = inertias.iter().map(OriginInertia::from_inertia).collect();
         let placements_se3 = self.placements.iter().map(Se3::from_isometry).collect();
+        let free_flyer_q = (1..self.parents.len())
+            .filter(|&i| self.mimics[i].is_none() && matches!(self.kinds[i], JointKind::FreeFlyer))
+            .map(|i| idx_q[i])
+            .collect();
         Ok(Model {
             name: self.name,
             gravity: self.gravity,
@@ -461,6 +465,7 @@ impl ModelBuilder {
             origin_inertias,
             props: self.props,
             has_mimic: self.mimics.iter().any(Option::is_some),
+            free_flyer_q,
             structure_id: NEXT_STRUCTURE_ID.fetch_add(1, Ordering::Relaxed),
             mimics: self.mimics,
             subspaces,
