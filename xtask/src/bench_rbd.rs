@@ -12,7 +12,8 @@
 //!   `std::hint::black_box`.
 //!
 //! Models are read from `CARGO_MANIFEST_DIR/../models` (the workspace's `models/`);
-//! `TETHER_BENCH_MODELS` (names separated by spaces or commas) restricts the run to some of them. Run it from a
+//! `TETHER_BENCH_MODELS` and `TETHER_BENCH_ALGORITHMS` (names separated by spaces or commas)
+//! restrict the run to some models and algorithms. Run it from a
 //! release build (`cargo xtask` is aliased to one, or `cargo run --release -p xtask -- bench rbd`):
 //! debug timings are meaningless.
 
@@ -180,7 +181,12 @@ fn bench_model(model: &Model, frame: FrameId) -> Result<BTreeMap<&'static str, f
         model.nv()
     );
     let mut out = BTreeMap::new();
-    for name in ALGORITHMS {
+    // `TETHER_BENCH_ALGORITHMS="crba aba"` times a subset.
+    let only = std::env::var("TETHER_BENCH_ALGORITHMS").ok();
+    for name in ALGORITHMS
+        .into_iter()
+        .filter(|a| listed(only.as_deref(), a))
+    {
         let d = &mut data;
         let st = &states;
         let ns = match name {
@@ -259,11 +265,9 @@ pub fn run(json: bool) -> Result<(), String> {
     let mut failures = Vec::new();
     // `TETHER_BENCH_MODELS="humanoid chain384"` times a subset.
     let only = std::env::var("TETHER_BENCH_MODELS").ok();
-    let selected = |name: &str| {
-        only.as_deref()
-            .is_none_or(|list| list.split([' ', ',']).any(|n| n == name))
-    };
-    for (name, frame_name, free_flyer) in MODELS.into_iter().filter(|m| selected(m.0)) {
+    for (name, frame_name, free_flyer) in
+        MODELS.into_iter().filter(|m| listed(only.as_deref(), m.0))
+    {
         let timed = load(name, frame_name, free_flyer)
             .and_then(|(model, frame)| bench_model(&model, frame));
         match timed {
@@ -284,6 +288,11 @@ pub fn run(json: bool) -> Result<(), String> {
     }
 }
 
+/// Whether `name` is in `list` (names separated by spaces or commas); no list: every name.
+fn listed(list: Option<&str>, name: &str) -> bool {
+    list.is_none_or(|list| list.split([' ', ',']).any(|n| n == name))
+}
+
 fn print_results(results: &BTreeMap<&str, BTreeMap<&str, f64>>, json: bool) -> Result<(), String> {
     if json {
         let text = serde_json::to_string_pretty(results).map_err(|e| e.to_string())?;
@@ -298,7 +307,10 @@ fn print_results(results: &BTreeMap<&str, BTreeMap<&str, f64>>, json: bool) -> R
     for algorithm in ALGORITHMS {
         print!("{algorithm:<30}");
         for r in results.values() {
-            print!("{:>12.1}", r[algorithm]);
+            match r.get(algorithm) {
+                Some(ns) => print!("{ns:>12.1}"),
+                None => print!("{:>12}", "-"),
+            }
         }
         println!();
     }
