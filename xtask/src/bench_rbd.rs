@@ -305,6 +305,9 @@ fn print_results(results: &BTreeMap<&str, BTreeMap<&str, f64>>, json: bool) -> R
     }
     println!();
     for algorithm in ALGORITHMS {
+        if results.values().all(|r| !r.contains_key(algorithm)) {
+            continue;
+        }
         print!("{algorithm:<30}");
         for r in results.values() {
             match r.get(algorithm) {

@@ -185,118 +185,9 @@ pub fn aba<'d>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::{BodyId, JointKind, JointProperties, Mimic, ModelBuilder};
-    use crate::rnea::rnea;
+    use crate::model::test_models::planar_two_link;
     use crate::spatial::Inertia;
     use nalgebra::{Isometry3, Matrix3, UnitQuaternion, Vector3};
-
-    fn tree(with_mimic: bool, free_flyer: bool) -> Model {
-        let mut b = ModelBuilder::new("tree");
-        let inertia = Inertia::new(
-            0.8,
-            Vector3::new(0.1, -0.05, 0.2),
-            Matrix3::from_diagonal(&Vector3::new(0.02, 0.03, 0.04)),
-        );
-        let root_kind = if free_flyer {
-            JointKind::FreeFlyer
-        } else {
-            JointKind::Revolute {
-                axis: Vector3::z_axis(),
-            }
-        };
-        let r = b
-            .add_body(
-                BodyId(0),
-                "root",
-                root_kind,
-                Isometry3::identity(),
-                inertia,
-                "r",
-            )
-            .unwrap();
-        let place = Isometry3::from_parts(
-            Vector3::new(0.1, 0.2, 0.3).into(),
-            UnitQuaternion::from_euler_angles(0.2, -0.3, 0.5),
-        );
-        let a = b
-            .add_body(
-                r,
-                "ja",
-                JointKind::Revolute {
-                    axis: Vector3::x_axis(),
-                },
-                place,
-                inertia,
-                "a",
-            )
-            .unwrap();
-        let c = b
-            .add_body(
-                a,
-                "jc",
-                JointKind::Prismatic {
-                    axis: Vector3::y_axis(),
-                },
-                place,
-                inertia,
-                "c",
-            )
-            .unwrap();
-        let d = b
-            .add_body(
-                r,
-                "jd",
-                JointKind::Revolute {
-                    axis: Vector3::y_axis(),
-                },
-                place.inverse(),
-                inertia,
-                "d",
-            )
-            .unwrap();
-        b.set_joint_properties(
-            c,
-            JointProperties {
-                armature: 0.05,
-                ..Default::default()
-            },
-        )
-        .unwrap();
-        if with_mimic {
-            b.set_mimic(
-                d,
-                Mimic {
-                    mimicked: a,
-                    multiplier: 0.5,
-                    offset: 0.1,
-                },
-            )
-            .unwrap();
-        }
-        b.build().unwrap()
-    }
-
-    fn check_inverts_rnea(model: &Model) {
-        let mut data = Data::new(model);
-        let mut q: Vec<f64> = (0..model.nq()).map(|k| 0.3 * k as f64 - 0.4).collect();
-        if model.nq() != model.nv() {
-            q[3..7].copy_from_slice(&[0.1, -0.2, 0.3, 0.9]);
-        }
-        let v: Vec<f64> = (0..model.nv()).map(|k| 0.2 - 0.15 * k as f64).collect();
-        let tau: Vec<f64> = (0..model.nv()).map(|k| (k as f64).sin()).collect();
-        let qdd = aba(model, &mut data, &q, &v, &tau).unwrap().clone();
-        let back = rnea(model, &mut data, &q, &v, qdd.as_slice()).unwrap();
-        let err = (back - DVector::from_column_slice(&tau)).norm();
-        assert!(err < 1e-10, "err {err}");
-    }
-
-    #[test]
-    fn inverts_rnea_on_trees() {
-        check_inverts_rnea(&tree(false, false));
-        check_inverts_rnea(&tree(false, true));
-        check_inverts_rnea(&tree(true, false));
-        check_inverts_rnea(&tree(true, true));
-    }
 
     #[test]
     fn block_inertia_transform_equals_matrix_product() {
@@ -319,9 +210,9 @@ mod tests {
 
     #[test]
     fn wrong_tau_length_is_an_error() {
-        let model = tree(false, false);
+        let model = planar_two_link();
         let mut data = Data::new(&model);
-        let r = aba(&model, &mut data, &[0.0; 4], &[0.0; 4], &[0.0; 3]);
+        let r = aba(&model, &mut data, &[0.0; 2], &[0.0; 2], &[0.0; 3]);
         assert!(matches!(
             r,
             Err(RbdError::DimensionMismatch { what: "tau", .. })

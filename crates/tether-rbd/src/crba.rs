@@ -116,31 +116,18 @@ pub(crate) fn unit_motion(world_from_body: &Se3, k: usize) -> Vector6<f64> {
     world_from_body.act_motion(&e)
 }
 
-/// Writes `⁰S_jᵀ f` for every ancestor `j` of body `i` into column `col` of `m` and its
-/// transpose into row `col`: `=` (each entry once) when `mimic` is false; otherwise added (a mimic
-/// joint shares its velocity index, so several pairs land on one entry). `chain`: `parent(j) =
-/// j − 1` for every body.
+/// Calls `visit(j)` for every ancestor `j` of body `i`, parent first (`chain`: `parent(j) =
+/// j − 1` for every body, so the walk needs no dependent load of the parent index).
 #[inline(always)]
-fn add_ancestors(
-    model: &Model,
-    o: &[Se3],
-    sw: &[Vector6<f64>],
-    i: usize,
-    f: &Vector6<f64>,
-    col: usize,
-    mimic: bool,
-    chain: bool,
-    m: &mut DMatrix<f64>,
-) {
+fn for_each_ancestor(model: &Model, i: usize, chain: bool, mut visit: impl FnMut(usize)) {
     if chain {
-        // `parent(j) = j − 1`: the walk needs no dependent load of the parent index
         for j in (1..i).rev() {
-            add_pair(model, o, sw, j, f, col, mimic, m);
+            visit(j);
         }
     } else {
         let mut j = model.parents[i];
         while j != 0 {
-            add_pair(model, o, sw, j, f, col, mimic, m);
+            visit(j);
             j = model.parents[j];
         }
     }
@@ -153,7 +140,9 @@ fn put_pair(m: &mut DMatrix<f64>, row: usize, col: usize, val: f64, add: bool) {
     put(&mut m[(col, row)], val, add);
 }
 
-/// The entries of the pair (ancestor `j`, column `col`); see [`add_ancestors`].
+/// Writes `⁰S_jᵀ f` of an ancestor `j` into column `col` of `m` and its transpose into row
+/// `col`: `=` (each entry once) when `mimic` is false; otherwise added (a mimic joint shares its
+/// velocity index, so several pairs land on one entry).
 #[inline(always)]
 fn add_pair(
     model: &Model,
@@ -190,6 +179,41 @@ fn aligned_chain(model: &Model) -> bool {
         })
 }
 
+/// The buffers of `data` the passes use (`nbodies + 1` entries each), with the joint sines and
+/// cosines computed.
+struct Scratch<'a> {
+    o: &'a mut [Se3],
+    sw: &'a mut [Vector6<f64>],
+    crb: &'a mut [OriginInertia],
+    m: &'a mut DMatrix<f64>,
+    sines: &'a [f64],
+    cosines: &'a [f64],
+}
+
+fn scratch<'a>(model: &Model, data: &'a mut Data, q: &[f64]) -> Scratch<'a> {
+    let n = model.parents.len();
+    let Data {
+        o,
+        ar,
+        crb,
+        mass_matrix,
+        d_inv: sines,
+        u_scalar: cosines,
+        ..
+    } = data;
+    for i in 1..n {
+        (sines[i], cosines[i]) = joint_sin_cos(model, i, q);
+    }
+    Scratch {
+        o: &mut o[..n],
+        sw: &mut ar[..n],
+        crb: &mut crb[..n],
+        m: mass_matrix,
+        sines: &sines[..n],
+        cosines: &cosines[..n],
+    }
+}
+
 /// The pass of [`crba_pass`] for an [`aligned_chain`] model: world subspaces and inertias in the
 /// forward pass, then, tips to base, the composite inertia kept in registers, `F = ⁰I^c_i ⁰S_i`
 /// and the entries `M_ji = M_ij = ⁰S_jᵀ F` (`j ≤ i`) written straight into both triangles, with
@@ -198,21 +222,8 @@ fn chain_pass(model: &Model, data: &mut Data, q: &[f64]) {
     let nb = model.parents.len() - 1;
     // every entry is set below
     data.mass_zeros.set_all(model);
-    let Data {
-        ar: sw,
-        crb,
-        mass_matrix: m,
-        d_inv: sines,
-        u_scalar: cosines,
-        ..
-    } = data;
-    let sw = &mut sw[..=nb];
-    let crb = &mut crb[..=nb];
-    let sines = &mut sines[..=nb];
-    let cosines = &mut cosines[..=nb];
-    for i in 1..=nb {
-        (sines[i], cosines[i]) = joint_sin_cos(model, i, q);
-    }
+    let sc = scratch(model, data, q);
+    let (sw, crb, m, sines, cosines) = (sc.sw, sc.crb, sc.m, sc.sines, sc.cosines);
     let mut prev = Se3::identity();
     for i in 1..=nb {
         let oi = world_placement_sc(model, i, &prev, q, sines[i], cosines[i]);
@@ -255,18 +266,14 @@ pub(crate) fn crba_pass(model: &Model, data: &mut Data, q: &[f64]) {
     }
     let nb = model.parents.len() - 1;
     let mimic = data.prepare_mass_matrix(model);
-    let Data {
+    let Scratch {
         o,
-        ar: sw,
+        sw,
         crb,
-        mass_matrix: m,
-        d_inv: sines,
-        u_scalar: cosines,
-        ..
-    } = data;
-    for i in 1..=nb {
-        (sines[i], cosines[i]) = joint_sin_cos(model, i, q);
-    }
+        m,
+        sines,
+        cosines,
+    } = scratch(model, data, q);
     o[0] = Se3::identity();
     // Placement of body `i − 1`, the parent of `i` in a chain, kept in registers.
     let mut prev = Se3::identity();
@@ -303,7 +310,9 @@ pub(crate) fn crba_pass(model: &Model, data: &mut Data, q: &[f64]) {
                     put_pair(m, ivi + r, ivi + k, fb[r], mimic);
                 }
                 put(&mut m[(ivi + k, ivi + k)], fb[k], mimic);
-                add_ancestors(model, o, sw, i, &f, ivi + k, mimic, chain, m);
+                for_each_ancestor(model, i, chain, |j| {
+                    add_pair(model, o, sw, j, &f, ivi + k, mimic, m)
+                });
             }
             let g = model.multipliers[i];
             m[(ivi, ivi)] += g * g * model.props[i].armature;
@@ -313,7 +322,9 @@ pub(crate) fn crba_pass(model: &Model, data: &mut Data, q: &[f64]) {
             let g = model.multipliers[i];
             let diagonal = s.dot(&f) + g * g * model.props[i].armature;
             put(&mut m[(ivi, ivi)], diagonal, mimic);
-            add_ancestors(model, o, sw, i, &f, ivi, mimic, chain, m);
+            for_each_ancestor(model, i, chain, |j| {
+                add_pair(model, o, sw, j, &f, ivi, mimic, m)
+            });
         }
         let p = model.parents[i];
         if p != 0 {
@@ -346,6 +357,7 @@ pub fn crba<'d>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::test_models::two_link;
     use crate::model::{BodyId, JointKind, JointProperties, Mimic, ModelBuilder};
     use crate::rnea::rnea;
     use nalgebra::Isometry3;
@@ -353,27 +365,9 @@ mod tests {
     #[test]
     fn two_link_closed_form_and_armature() {
         let (m1, m2, l1, l2) = (1.3, 0.7, 0.9, 0.6);
-        let mut b = ModelBuilder::new("planar2");
-        let z = || JointKind::Revolute {
-            axis: Vector3::z_axis(),
-        };
-        let p1 = Inertia::new(m1, Vector3::new(l1, 0.0, 0.0), Matrix3::zeros());
-        let p2 = Inertia::new(m2, Vector3::new(l2, 0.0, 0.0), Matrix3::zeros());
-        let b1 = b
-            .add_body(BodyId(0), "j1", z(), Isometry3::identity(), p1, "l1")
-            .unwrap();
-        let b2 = b
-            .add_body(
-                b1,
-                "j2",
-                z(),
-                Isometry3::translation(l1, 0.0, 0.0),
-                p2,
-                "l2",
-            )
-            .unwrap();
+        let mut b = two_link(m1, m2, l1, l2);
         b.set_joint_properties(
-            b2,
+            BodyId(2),
             JointProperties {
                 armature: 0.25,
                 ..Default::default()
@@ -459,15 +453,7 @@ mod tests {
         let mut data = Data::new(&model);
         let q = [0.4, 0.01];
         let m = crba(&model, &mut data, &q).unwrap().clone();
-        let g0 = rnea(&model, &mut data, &q, &[0.0; 2], &[0.0; 2])
-            .unwrap()
-            .clone();
-        for j in 0..2 {
-            let mut e = [0.0; 2];
-            e[j] = 1.0;
-            let col = rnea(&model, &mut data, &q, &[0.0; 2], &e).unwrap() - &g0;
-            assert!((col - m.column(j)).norm() < 1e-12);
-        }
+        assert!((mass_matrix_from_rnea(&model, &q) - &m).norm() < 1e-12);
         assert!((m.clone() - m.transpose()).norm() < 1e-14);
     }
 
@@ -520,15 +506,8 @@ mod tests {
         let mut data = Data::new(&model);
         let q = [0.7, -1.9, 2.6, 0.3, -0.8];
         let m = crba(&model, &mut data, &q).unwrap().clone();
-        let zero = [0.0; 5];
-        let g0 = rnea(&model, &mut data, &q, &zero, &zero).unwrap().clone();
-        for j in 0..5 {
-            let mut e = [0.0; 5];
-            e[j] = 1.0;
-            // (rnea includes the armature term too)
-            let col = rnea(&model, &mut data, &q, &zero, &e).unwrap() - &g0;
-            assert!((col - m.column(j)).norm() < 1e-12, "column {j}");
-        }
+        // (rnea includes the armature term too)
+        assert!((mass_matrix_from_rnea(&model, &q) - &m).norm() < 1e-12);
         assert_eq!(m, m.transpose());
     }
 

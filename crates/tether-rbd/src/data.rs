@@ -5,6 +5,7 @@
 use nalgebra::{DMatrix, DVector, Isometry3, Matrix6, Vector6};
 
 use crate::branch_zeros::BranchZeros;
+use crate::kinematics::kinematics_pass;
 use crate::model::{BodyId, Model};
 use crate::spatial::{OriginInertia, Se3};
 use crate::RbdError;
@@ -126,6 +127,22 @@ impl Data {
     pub(crate) fn prepare_mass_matrix(&mut self, model: &Model) -> bool {
         self.mass_zeros
             .prepare(model, self.mass_matrix.as_mut_slice())
+    }
+
+    /// The forward kinematic pass (into `li`, `o`, `vr`, `ar`) over the support of body `b` only,
+    /// the bodies whose joints move it.
+    pub(crate) fn support_kinematics(
+        &mut self,
+        model: &Model,
+        b: usize,
+        q: &[f64],
+        v: Option<&[f64]>,
+        a: Option<&[f64]>,
+    ) {
+        let n = model.support(b, &mut self.path);
+        let bodies = self.path[..n].iter().rev().copied();
+        let (li, o, vel, acc) = (&mut self.li, &mut self.o, &mut self.vr, &mut self.ar);
+        kinematics_pass(model, bodies, q, v, a, li, o, vel, acc);
     }
 
     /// Checks that this `Data` was made for a model of `model`'s size.

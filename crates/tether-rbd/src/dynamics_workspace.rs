@@ -8,6 +8,7 @@
 use nalgebra::{DMatrix, Matrix3, Matrix6, Vector6};
 
 use crate::branch_zeros::BranchZeros;
+use crate::kinematics::kinematics_pass;
 use crate::model::Model;
 use crate::spatial::{OriginInertia, Se3};
 
@@ -81,6 +82,15 @@ impl DynamicsWorkspace {
             torque_regressor_zeros: BranchZeros::of_zeros(model),
             slotine_li_zeros: BranchZeros::of_zeros(model),
         }
+    }
+}
+
+impl DynamicsWorkspace {
+    /// The forward kinematic pass of every body into `li`, `o` and (with `v`) `vel` (`acc` is
+    /// left untouched).
+    pub fn kinematics(&mut self, model: &Model, q: &[f64], v: Option<&[f64]>) {
+        let (li, o, vel, acc) = (&mut self.li, &mut self.o, &mut self.vel, &mut self.acc);
+        kinematics_pass(model, model.bodies(), q, v, None, li, o, vel, acc);
     }
 }
 

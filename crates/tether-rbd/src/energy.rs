@@ -21,7 +21,6 @@ use nalgebra::Vector3;
 
 use crate::data::Data;
 use crate::dynamics_workspace::DynamicsWorkspace;
-use crate::kinematics::kinematics_pass;
 use crate::model::{check_configuration, check_vector, Model};
 use crate::RbdError;
 
@@ -41,16 +40,7 @@ pub fn kinetic_energy(
     check_configuration(model, q)?;
     check_vector("v", v, model.nv())?;
     let ws = &mut data.dynamics;
-    kinematics_pass(
-        model,
-        q,
-        Some(v),
-        None,
-        &mut ws.li,
-        &mut ws.o,
-        &mut ws.vel,
-        &mut ws.acc,
-    );
+    ws.kinematics(model, q, Some(v));
     let mut twice = 0.0;
     for i in 1..=model.nbodies() {
         let vel = &ws.vel[i];
@@ -98,16 +88,7 @@ fn mass_and_first_moment(
     data.check_fits(model)?;
     check_configuration(model, q)?;
     let ws: &mut DynamicsWorkspace = &mut data.dynamics;
-    kinematics_pass(
-        model,
-        q,
-        None,
-        None,
-        &mut ws.li,
-        &mut ws.o,
-        &mut ws.vel,
-        &mut ws.acc,
-    );
+    ws.kinematics(model, q, None);
     let mut mass = 0.0;
     let mut first_moment = Vector3::zeros();
     for i in 1..=model.nbodies() {

@@ -14,7 +14,6 @@ use nalgebra::{Vector3, Vector6};
 
 use crate::data::Data;
 use crate::jacobian::ReferenceFrame;
-use crate::kinematics::kinematics_pass_over;
 use crate::model::{check_configuration, check_frame, check_vector, FrameId, Model};
 use crate::RbdError;
 
@@ -41,18 +40,7 @@ pub fn frame_classical_acceleration(
     check_frame(model, frame)?;
     // the forward pass over the frame's support only (the other bodies do not move it)
     let body = model.frames[frame.0].body.0;
-    let n = model.support(body, &mut data.path);
-    kinematics_pass_over(
-        model,
-        data.path[..n].iter().rev().copied(),
-        q,
-        Some(v),
-        Some(a),
-        &mut data.li,
-        &mut data.o,
-        &mut data.vr,
-        &mut data.ar,
-    );
+    data.support_kinematics(model, body, q, Some(v), Some(a));
     let x = &model.frame_placements_se3[frame.0];
     let vf = x.act_inv_motion(&data.vr[body]);
     let af = x.act_inv_motion(&data.ar[body]);

@@ -30,7 +30,6 @@ use nalgebra::{DMatrix, Matrix3, Vector3, Vector6};
 
 use crate::data::Data;
 use crate::joint::JointModel;
-use crate::kinematics::kinematics_pass_over;
 use crate::model::{check_configuration, check_frame, check_vector, FrameId, Model};
 use crate::spatial::{motion_cross, Se3};
 use crate::world_placement::world_placement;
@@ -210,18 +209,7 @@ pub fn frame_jacobian_time_variation(
     check_frame(model, frame)?;
     check_matrix("djac", djac, 6, model.nv)?;
     let body = model.frames[frame.0].body.0;
-    let n = model.support(body, &mut data.path);
-    kinematics_pass_over(
-        model,
-        data.path[..n].iter().rev().copied(),
-        q,
-        Some(v),
-        None,
-        &mut data.li,
-        &mut data.o,
-        &mut data.vr,
-        &mut data.ar,
-    );
+    data.support_kinematics(model, body, q, Some(v), None);
     let of: Se3 = data.o[body].compose(&model.frame_placements_se3[frame.0]);
     let rt = of.rot.transpose();
     let (vb_lin, w_body) = parts(&data.o[body].act_motion(&data.vr[body]));

@@ -58,25 +58,11 @@ pub(crate) fn add_joint_force(model: &Model, i: usize, f: &Vector6<f64>, tau: &m
     }
 }
 
-/// The forward pass into the given buffers (no validation). `v`/`a` absent: those buffers are
-/// left untouched.
+/// The forward pass into the given buffers (no validation) over `bodies`, in an order where each
+/// parent comes before its children (every body: `Model::bodies`; the support of one body,
+/// `Model::support`, reversed); the other bodies' entries are left untouched, and so are
+/// `vel` / `acc` when `v` / `a` are absent.
 pub(crate) fn kinematics_pass(
-    model: &Model,
-    q: &[f64],
-    v: Option<&[f64]>,
-    a: Option<&[f64]>,
-    li: &mut [Se3],
-    o: &mut [Se3],
-    vel: &mut [Vector6<f64>],
-    acc: &mut [Vector6<f64>],
-) {
-    kinematics_pass_over(model, 1..model.parents.len(), q, v, a, li, o, vel, acc);
-}
-
-/// [`kinematics_pass`] over the given bodies only, in an order where each parent comes before
-/// its children (e.g. the support of one body, [`Model::support`], reversed); the other bodies'
-/// entries are left untouched.
-pub(crate) fn kinematics_pass_over(
     model: &Model,
     bodies: impl Iterator<Item = usize>,
     q: &[f64],
@@ -146,6 +132,7 @@ pub fn forward_kinematics(
     }
     kinematics_pass(
         model,
+        model.bodies(),
         q,
         v,
         a,

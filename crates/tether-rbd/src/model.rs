@@ -333,6 +333,11 @@ impl Model {
 }
 
 impl Model {
+    /// Every moving body, parents before children (`1..=nbodies`).
+    pub(crate) fn bodies(&self) -> std::ops::Range<usize> {
+        1..self.parents.len()
+    }
+
     /// Writes the support of body `b` (the bodies whose joints move it: `b`, `parent(b)`, … up to
     /// a child of the universe) into `path` and returns their number; `path` has room for every
     /// body.
@@ -418,33 +423,26 @@ pub(crate) mod test_models {
         }
     }
 
-    /// Planar two-link arm `"planar2"`: revolute z joints `j1` (at the base) and `j2` (1 along
-    /// x of `l1`), point masses of 1 kg at 1 along x of each link, frame `"tip"` 1 along x of
-    /// `l2`.
-    pub(crate) fn planar_two_link() -> Model {
+    /// Planar two-link arm `"planar2"` (not built): revolute z joints `j1` (at the base) and `j2`
+    /// (`l1` along x of link 1), point masses `m1`, `m2` at `l1`, `l2` along x of each link (no
+    /// rotational inertia), frame `"tip"` `l2` along x of link 2.
+    pub(crate) fn two_link(m1: f64, m2: f64, l1: f64, l2: f64) -> ModelBuilder {
         let mut b = ModelBuilder::new("planar2");
-        let mass = Inertia::new(1.0, Vector3::new(1.0, 0.0, 0.0), Matrix3::zeros());
-        let l1 = b
-            .add_body(BodyId(0), "j1", z(), Isometry3::identity(), mass, "l1")
+        let p1 = Inertia::new(m1, Vector3::new(l1, 0.0, 0.0), Matrix3::zeros());
+        let p2 = Inertia::new(m2, Vector3::new(l2, 0.0, 0.0), Matrix3::zeros());
+        let b1 = b
+            .add_body(BodyId(0), "j1", z(), Isometry3::identity(), p1, "l1")
             .unwrap();
-        let l2 = b
-            .add_body(
-                l1,
-                "j2",
-                z(),
-                Isometry3::translation(1.0, 0.0, 0.0),
-                mass,
-                "l2",
-            )
-            .unwrap();
-        b.add_frame(
-            "tip",
-            l2,
-            Isometry3::translation(1.0, 0.0, 0.0),
-            FrameKind::Operational,
-        )
-        .unwrap();
-        b.build().unwrap()
+        let x = Isometry3::translation(l1, 0.0, 0.0);
+        let b2 = b.add_body(b1, "j2", z(), x, p2, "l2").unwrap();
+        let tip = Isometry3::translation(l2, 0.0, 0.0);
+        b.add_frame("tip", b2, tip, FrameKind::Operational).unwrap();
+        b
+    }
+
+    /// [`two_link`] with unit masses and lengths.
+    pub(crate) fn planar_two_link() -> Model {
+        two_link(1.0, 1.0, 1.0, 1.0).build().unwrap()
     }
 }
 

@@ -106,6 +106,7 @@ pub fn slotine_li_regressor<'d>(
 fn newton_euler_pass(model: &Model, ws: &mut DynamicsWorkspace, q: &[f64], v: &[f64], a: &[f64]) {
     kinematics_pass(
         model,
+        model.bodies(),
         q,
         Some(v),
         Some(a),
@@ -134,16 +135,7 @@ fn reference_pass(
     v_r: &[f64],
     a_r: &[f64],
 ) {
-    kinematics_pass(
-        model,
-        q,
-        Some(v),
-        None,
-        &mut ws.li,
-        &mut ws.o,
-        &mut ws.vel,
-        &mut ws.acc,
-    );
+    ws.kinematics(model, q, Some(v));
     let g = model.gravity();
     ws.vel_ref[0] = Vector6::zeros();
     ws.acc_ref[0] = Vector6::new(-g.x, -g.y, -g.z, 0.0, 0.0, 0.0);

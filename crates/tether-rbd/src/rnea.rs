@@ -111,10 +111,7 @@ pub fn rnea<'d>(
     v: &[f64],
     a: &[f64],
 ) -> Result<&'d DVector<f64>, RbdError> {
-    data.check_fits(model)?;
-    check_configuration(model, q)?;
-    check_vector("v", v, model.nv)?;
-    check_vector("a", a, model.nv)?;
+    check_inputs(model, data, q, v, a, None)?;
     rnea_pass(model, data, q, Some(v), Some(a), None, true);
     Ok(&data.tau)
 }
@@ -133,13 +130,29 @@ pub fn rnea_with_external_forces<'d>(
     a: &[f64],
     f_ext: &[Vector6<f64>],
 ) -> Result<&'d DVector<f64>, RbdError> {
+    check_inputs(model, data, q, v, a, Some(f_ext))?;
+    rnea_pass(model, data, q, Some(v), Some(a), Some(f_ext), true);
+    Ok(&data.tau)
+}
+
+/// Checks the inputs of inverse dynamics: `data` fits `model`, `q`, `v`, `a` and (if given) the
+/// external wrenches.
+pub(crate) fn check_inputs(
+    model: &Model,
+    data: &Data,
+    q: &[f64],
+    v: &[f64],
+    a: &[f64],
+    f_ext: Option<&[Vector6<f64>]>,
+) -> Result<(), RbdError> {
     data.check_fits(model)?;
     check_configuration(model, q)?;
     check_vector("v", v, model.nv)?;
     check_vector("a", a, model.nv)?;
-    check_external_forces(model, f_ext)?;
-    rnea_pass(model, data, q, Some(v), Some(a), Some(f_ext), true);
-    Ok(&data.tau)
+    match f_ext {
+        Some(f_ext) => check_external_forces(model, f_ext),
+        None => Ok(()),
+    }
 }
 
 /// Checks one finite wrench per body (`f_ext[0]`, the universe's, is not read).
@@ -166,32 +179,14 @@ pub(crate) fn check_external_forces(model: &Model, f_ext: &[Vector6<f64>]) -> Re
 mod tests {
     use super::*;
     use crate::jacobian::{frame_jacobian, ReferenceFrame};
-    use crate::model::{BodyId, JointKind, ModelBuilder};
-    use crate::spatial::Inertia;
-    use nalgebra::{DMatrix, Isometry3, Matrix3, Vector3};
+    use crate::model::test_models::two_link;
+    use nalgebra::{DMatrix, Vector3};
 
     /// A two-link planar arm as in Hassan, Wali & Abdalla, §3: point masses m1, m2 at the link
     /// tips, lengths l1, l2, gravity along −y (the plane of motion is x–y).
     fn planar2(m1: f64, m2: f64, l1: f64, l2: f64) -> Model {
-        let mut b = ModelBuilder::new("planar2");
+        let mut b = two_link(m1, m2, l1, l2);
         b.gravity(Vector3::new(0.0, -9.81, 0.0));
-        let z = || JointKind::Revolute {
-            axis: Vector3::z_axis(),
-        };
-        let p1 = Inertia::new(m1, Vector3::new(l1, 0.0, 0.0), Matrix3::zeros());
-        let p2 = Inertia::new(m2, Vector3::new(l2, 0.0, 0.0), Matrix3::zeros());
-        let b1 = b
-            .add_body(BodyId(0), "j1", z(), Isometry3::identity(), p1, "l1")
-            .unwrap();
-        b.add_body(
-            b1,
-            "j2",
-            z(),
-            Isometry3::translation(l1, 0.0, 0.0),
-            p2,
-            "l2",
-        )
-        .unwrap();
         b.build().unwrap()
     }
 

@@ -55,7 +55,8 @@ use nalgebra::{DMatrix, Matrix3, Vector3, Vector6};
 use crate::crba::{unit_motion, world_inertia, world_subspace};
 use crate::data::Data;
 use crate::derivatives_workspace::DerivativesWorkspace;
-use crate::model::{check_configuration, check_vector, Model};
+use crate::model::Model;
+use crate::rnea::check_inputs;
 use crate::spatial::{force_cross, motion_cross, OriginInertia, Se3};
 use crate::world_placement::{joint_sin_cos, world_placement_sc};
 use crate::RbdError;
@@ -417,6 +418,22 @@ pub(crate) fn rnea_derivatives_pass(
     }
 }
 
+/// [`rnea_derivatives_pass`] after the checks of the inputs, returning the two matrices.
+fn checked_derivatives<'d>(
+    model: &Model,
+    data: &'d mut Data,
+    q: &[f64],
+    v: &[f64],
+    a: &[f64],
+    f_ext: Option<&[Vector6<f64>]>,
+) -> Result<(&'d DMatrix<f64>, &'d DMatrix<f64>), RbdError> {
+    check_inputs(model, data, q, v, a, f_ext)?;
+    check_derivative_buffers(model, data)?;
+    rnea_derivatives_pass(model, data, q, v, a, f_ext);
+    let data: &'d Data = data;
+    Ok((&data.derivatives.dtau_dq, &data.derivatives.dtau_dv))
+}
+
 /// `(∂τ/∂q, ∂τ/∂q̇)` of `τ = RNEA(q, v, a)` (nv × nv each, row = torque, column = coordinate),
 /// returned from `data`. The `q`-derivative is in the tangent space (free flyer: body-frame twist,
 /// as [`crate::Model::integrate`]). `∂τ/∂q̈ = M(q)` (armature included) is computed by the same
@@ -432,14 +449,7 @@ pub fn rnea_derivatives<'d>(
     v: &[f64],
     a: &[f64],
 ) -> Result<(&'d DMatrix<f64>, &'d DMatrix<f64>), RbdError> {
-    data.check_fits(model)?;
-    check_derivative_buffers(model, data)?;
-    check_configuration(model, q)?;
-    check_vector("v", v, model.nv)?;
-    check_vector("a", a, model.nv)?;
-    rnea_derivatives_pass(model, data, q, v, a, None);
-    let data: &'d Data = data;
-    Ok((&data.derivatives.dtau_dq, &data.derivatives.dtau_dv))
+    checked_derivatives(model, data, q, v, a, None)
 }
 
 /// As [`rnea_derivatives`] for [`crate::rnea_with_external_forces`]: `f_ext[i]` acts ON body `i`,
@@ -457,15 +467,7 @@ pub fn rnea_derivatives_with_external_forces<'d>(
     a: &[f64],
     f_ext: &[Vector6<f64>],
 ) -> Result<(&'d DMatrix<f64>, &'d DMatrix<f64>), RbdError> {
-    data.check_fits(model)?;
-    check_derivative_buffers(model, data)?;
-    check_configuration(model, q)?;
-    check_vector("v", v, model.nv)?;
-    check_vector("a", a, model.nv)?;
-    crate::rnea::check_external_forces(model, f_ext)?;
-    rnea_derivatives_pass(model, data, q, v, a, Some(f_ext));
-    let data: &'d Data = data;
-    Ok((&data.derivatives.dtau_dq, &data.derivatives.dtau_dv))
+    checked_derivatives(model, data, q, v, a, Some(f_ext))
 }
 
 #[cfg(test)]
