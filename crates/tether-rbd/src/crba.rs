@@ -116,52 +116,59 @@ pub(crate) fn unit_motion(world_from_body: &Se3, k: usize) -> Vector6<f64> {
     world_from_body.act_motion(&e)
 }
 
-/// Calls `visit(j)` for every ancestor `j` of body `i`, parent first (`chain`: `parent(j) =
-/// j − 1` for every body, so the walk needs no dependent load of the parent index).
-#[inline(always)]
-fn for_each_ancestor(model: &Model, i: usize, chain: bool, mut visit: impl FnMut(usize)) {
-    if chain {
-        for j in (1..i).rev() {
-            visit(j);
-        }
-    } else {
-        let mut j = model.parents[i];
-        while j != 0 {
-            visit(j);
-            j = model.parents[j];
-        }
-    }
-}
-
 /// `m[(row, col)]` and `m[(col, row)]` set to (or, if `add`, increased by) `val`.
 #[inline(always)]
 fn put_pair(m: &mut DMatrix<f64>, row: usize, col: usize, val: f64, add: bool) {
-    put(&mut m[(row, col)], val, add);
-    put(&mut m[(col, row)], val, add);
+    // column-major slice indices: one bounds check per entry
+    let nv = m.nrows();
+    let ms = m.as_mut_slice();
+    put(&mut ms[row + col * nv], val, add);
+    put(&mut ms[col + row * nv], val, add);
 }
 
-/// Writes `⁰S_jᵀ f` of an ancestor `j` into column `col` of `m` and its transpose into row
-/// `col`: `=` (each entry once) when `mimic` is false; otherwise added (a mimic joint shares its
-/// velocity index, so several pairs land on one entry).
-#[inline(always)]
-fn add_pair(
-    model: &Model,
-    o: &[Se3],
-    sw: &[Vector6<f64>],
-    j: usize,
-    f: &Vector6<f64>,
+/// The pairs of one column `col` of `M` (body `i`, `f = ⁰I^c_i ⁰S_i`) with the ancestors of `i`.
+struct AncestorPairs<'a> {
+    model: &'a Model,
+    o: &'a [Se3],
+    sw: &'a [Vector6<f64>],
+    f: Vector6<f64>,
     col: usize,
     mimic: bool,
-    m: &mut DMatrix<f64>,
-) {
-    let ivj = model.idx_v[j];
-    if model.joint_nv[j] == 6 {
-        let fb = o[j].act_inv_force(f);
-        for r in 0..6 {
-            put_pair(m, ivj + r, col, fb[r], mimic);
+}
+
+impl AncestorPairs<'_> {
+    /// Writes `⁰S_jᵀ f` for every ancestor `j` of body `i` into column `col` of `m` and its
+    /// transpose into row `col`: `=` (each entry once) when `mimic` is false; otherwise added (a
+    /// mimic joint shares its velocity index, so several pairs land on one entry). `chain`:
+    /// `parent(j) = j − 1` for every body, so the walk needs no dependent load of the parent
+    /// index.
+    #[inline(always)]
+    fn write(&self, i: usize, chain: bool, m: &mut DMatrix<f64>) {
+        if chain {
+            for j in (1..i).rev() {
+                self.pair(j, m);
+            }
+        } else {
+            let mut j = self.model.parents[i];
+            while j != 0 {
+                self.pair(j, m);
+                j = self.model.parents[j];
+            }
         }
-    } else {
-        put_pair(m, ivj, col, sw[j].dot(f), mimic);
+    }
+
+    /// The entries of ancestor `j`.
+    #[inline(always)]
+    fn pair(&self, j: usize, m: &mut DMatrix<f64>) {
+        let ivj = self.model.idx_v[j];
+        if self.model.joint_nv[j] == 6 {
+            let fb = self.o[j].act_inv_force(&self.f);
+            for r in 0..6 {
+                put_pair(m, ivj + r, self.col, fb[r], self.mimic);
+            }
+        } else {
+            put_pair(m, ivj, self.col, self.sw[j].dot(&self.f), self.mimic);
+        }
     }
 }
 
@@ -296,6 +303,14 @@ pub(crate) fn crba_pass(model: &Model, data: &mut Data, q: &[f64]) {
     // Composite inertia of child `i + 1` when `parent(i + 1) = i` (a chain), kept in registers
     // instead of a store/reload through `crb`.
     let mut carry = OriginInertia::zero();
+    let mut pairs = AncestorPairs {
+        model,
+        o,
+        sw,
+        f: Vector6::zeros(),
+        col: 0,
+        mimic,
+    };
     for i in (1..=nb).rev() {
         let mut yc = crb[i];
         yc.add(&carry);
@@ -310,9 +325,8 @@ pub(crate) fn crba_pass(model: &Model, data: &mut Data, q: &[f64]) {
                     put_pair(m, ivi + r, ivi + k, fb[r], mimic);
                 }
                 put(&mut m[(ivi + k, ivi + k)], fb[k], mimic);
-                for_each_ancestor(model, i, chain, |j| {
-                    add_pair(model, o, sw, j, &f, ivi + k, mimic, m)
-                });
+                (pairs.f, pairs.col) = (f, ivi + k);
+                pairs.write(i, chain, m);
             }
             let g = model.multipliers[i];
             m[(ivi, ivi)] += g * g * model.props[i].armature;
@@ -322,9 +336,8 @@ pub(crate) fn crba_pass(model: &Model, data: &mut Data, q: &[f64]) {
             let g = model.multipliers[i];
             let diagonal = s.dot(&f) + g * g * model.props[i].armature;
             put(&mut m[(ivi, ivi)], diagonal, mimic);
-            for_each_ancestor(model, i, chain, |j| {
-                add_pair(model, o, sw, j, &f, ivi, mimic, m)
-            });
+            (pairs.f, pairs.col) = (f, ivi);
+            pairs.write(i, chain, m);
         }
         let p = model.parents[i];
         if p != 0 {
