@@ -8,7 +8,7 @@
   Root link `pelvis`; two 6-DOF legs (hip yaw z, hip roll x, hip pitch y, knee y, ankle pitch y,
   ankle roll x), a 3-DOF torso (yaw z, pitch y, roll x) carrying `chest`, on it two 7-DOF arms
   (shoulder pitch y, roll x, yaw z, elbow y, wrist yaw z, pitch y, roll x) and a 2-DOF neck (yaw z,
-  pitch y) carrying `head`. About 1.9 m tall and 76 kg: segment masses and lengths in the
+  pitch y) carrying `head`. About 1.95 m tall and 76 kg: segment masses and lengths in the
   proportions of adult anthropometric tables (Winter, Biomechanics and Motor Control of Human
   Movement, 4th ed., Table 4.1), each segment a solid box or cylinder (principal axes along the link
   frame, inertia about the centre of mass), each actuator link a small cylinder. x forward, y
