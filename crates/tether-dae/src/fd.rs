@@ -118,6 +118,17 @@ pub(crate) fn check_matrix_callback(
     h: f64,
 ) -> Result<(), DaeError> {
     callback_result(callback, t, result)?;
+    finite_matrix(callback, m, t, h)
+}
+
+/// The first NaN/∞ of the matrix `m` written by `callback` as [`DaeError::NonFinite`]
+/// (component `row + nrows·col`, attempted step `h`).
+pub(crate) fn finite_matrix(
+    callback: &'static str,
+    m: MatRef<'_, f64>,
+    t: f64,
+    h: f64,
+) -> Result<(), DaeError> {
     for j in 0..m.ncols() {
         for i in 0..m.nrows() {
             if !m[(i, j)].is_finite() {

@@ -24,32 +24,33 @@
 
 use faer::MatMut;
 
-use super::derivatives::Derivatives;
+use super::derivatives::{Derivatives, Product};
 use super::workspace::{Baumgarte, MechanicalWorkspace};
 use crate::{DaeError, MechanicalSystem};
 
-/// Writes `∂a/∂q` into `da_dq` and `∂a/∂v` into `da_dv` (both n × n) at `(t, q, v)`, where
-/// `a` and `lambda` are the accelerations and multipliers [`MechanicalWorkspace::accelerations`]
-/// has just computed at that point (with the same `baumgarte`), whose factors `ws` holds.
+/// Begins a matrix formation at `(t, q, v)` ([`Derivatives::begin`]), computes the
+/// accelerations `a` and multipliers `lambda` there by [`MechanicalWorkspace::accelerations`]
+/// (with `baumgarte`; `ws` keeps the factors), and writes `∂a/∂q` into `da_dq` and `∂a/∂v` into
+/// `da_dv` (both n × n).
 ///
 /// # Errors
-/// Every error of the hooks ([`Derivatives`]).
-#[allow(clippy::too_many_arguments)]
+/// Every error of the accelerations and of the hooks ([`Derivatives`]).
 pub(crate) fn acceleration_jacobian<S: MechanicalSystem + ?Sized>(
-    ws: &mut MechanicalWorkspace,
-    d: &mut Derivatives,
+    (ws, d): (&mut MechanicalWorkspace, &mut Derivatives),
     system: &mut S,
     (t, q, v): (f64, &[f64], &[f64]),
-    (a, lambda): (&[f64], &[f64]),
     baumgarte: Option<Baumgarte>,
-    mut da_dq: MatMut<'_, f64>,
-    mut da_dv: MatMut<'_, f64>,
+    (a, lambda): (&mut [f64], &mut [f64]),
+    (mut da_dq, mut da_dv): (MatMut<'_, f64>, MatMut<'_, f64>),
 ) -> Result<(), DaeError> {
+    d.begin(system, t, q, v)?;
+    ws.accelerations(system, t, q, v, baumgarte, a, lambda)?;
+    let (a, lambda) = (&*a, &*lambda);
     let (n, m) = (q.len(), lambda.len());
     d.forces(system, t, q, v)?;
-    d.mass_product(system, t, q, a)?;
-    d.transpose_product(system, t, q, lambda)?;
-    d.constraint_product(system, t, q, a)?;
+    d.product(Product::Mass, system, t, q, a)?;
+    d.product(Product::ConstraintTranspose, system, t, q, lambda)?;
+    d.product(Product::Constraint, system, t, q, a)?;
     d.gamma(system, t, q, v)?;
     if let Some(b) = baumgarte {
         d.velocity_constraint(system, t, q, v)?;

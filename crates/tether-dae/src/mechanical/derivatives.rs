@@ -65,21 +65,34 @@ fn evaluate(
     finite_matrix(callback, t, out)
 }
 
+/// [`evaluate`] for a hook that writes two blocks.
+fn evaluate_pair(
+    callback: &'static str,
+    t: f64,
+    (a, b): (&mut Mat<f64>, &mut Mat<f64>),
+    hook: impl FnOnce(MatMut<'_, f64>, MatMut<'_, f64>) -> EvalResult,
+) -> Result<(), DaeError> {
+    a.fill(0.0);
+    b.fill(0.0);
+    hook(a.as_mut(), b.as_mut()).map_err(|e| callback_error(callback, t, e))?;
+    finite_matrix(callback, t, a)?;
+    finite_matrix(callback, t, b)
+}
+
+/// Which matrix–vector product [`Derivatives::product`] differentiates.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Product {
+    /// `∂(M(q) w)/∂q` into `dmw_dq`.
+    Mass,
+    /// `∂(G(q)ᵀ μ)/∂q` into `dgtmu_dq`.
+    ConstraintTranspose,
+    /// `∂(G(q) w)/∂q` into `dgw_dq`.
+    Constraint,
+}
+
 /// [`DaeError::NonFinite`] for the first NaN/∞ of `m` (component `row + rows·col`).
 pub(crate) fn finite_matrix(callback: &'static str, t: f64, m: &Mat<f64>) -> Result<(), DaeError> {
-    for j in 0..m.ncols() {
-        for i in 0..m.nrows() {
-            if !m[(i, j)].is_finite() {
-                return Err(DaeError::NonFinite {
-                    callback,
-                    component: i + m.nrows() * j,
-                    t,
-                    h: 0.0,
-                });
-            }
-        }
-    }
-    Ok(())
+    crate::fd::finite_matrix(callback, m.as_ref(), t, 0.0)
 }
 
 impl Derivatives {
@@ -166,55 +179,41 @@ impl Derivatives {
         q: &[f64],
         v: &[f64],
     ) -> Result<(), DaeError> {
-        let callback = "forces_jacobians";
-        self.df_dq.fill(0.0);
-        self.df_dv.fill(0.0);
-        system
-            .forces_jacobians(t, q, v, self.df_dq.as_mut(), self.df_dv.as_mut())
-            .map_err(|e| callback_error(callback, t, e))?;
-        finite_matrix(callback, t, &self.df_dq)?;
-        finite_matrix(callback, t, &self.df_dv)
+        evaluate_pair(
+            "forces_jacobians",
+            t,
+            (&mut self.df_dq, &mut self.df_dv),
+            |a, b| system.forces_jacobians(t, q, v, a, b),
+        )
     }
 
-    /// `dMw_dq = ∂(M(q) w)/∂q`.
-    pub(crate) fn mass_product<S: MechanicalSystem + ?Sized>(
+    /// The `q`-derivative of a matrix–vector product at `q` for the vector `x` (`w` or `μ`)
+    /// into its block (`dmw_dq`, `dgtmu_dq` or `dgw_dq`).
+    pub(crate) fn product<S: MechanicalSystem + ?Sized>(
         &mut self,
+        which: Product,
         system: &mut S,
         t: f64,
         q: &[f64],
-        w: &[f64],
+        x: &[f64],
     ) -> Result<(), DaeError> {
-        evaluate("mass_matrix_product_derivative", t, &mut self.dmw_dq, |o| {
-            system.mass_matrix_product_derivative(t, q, w, o)
-        })
-    }
-
-    /// `dGtmu_dq = ∂(G(q)ᵀ μ)/∂q`.
-    pub(crate) fn transpose_product<S: MechanicalSystem + ?Sized>(
-        &mut self,
-        system: &mut S,
-        t: f64,
-        q: &[f64],
-        mu: &[f64],
-    ) -> Result<(), DaeError> {
-        let callback = "constraint_jacobian_transpose_product_derivative";
-        evaluate(callback, t, &mut self.dgtmu_dq, |o| {
-            system.constraint_jacobian_transpose_product_derivative(t, q, mu, o)
-        })
-    }
-
-    /// `dGw_dq = ∂(G(q) w)/∂q`.
-    pub(crate) fn constraint_product<S: MechanicalSystem + ?Sized>(
-        &mut self,
-        system: &mut S,
-        t: f64,
-        q: &[f64],
-        w: &[f64],
-    ) -> Result<(), DaeError> {
-        let callback = "constraint_jacobian_product_derivative";
-        evaluate(callback, t, &mut self.dgw_dq, |o| {
-            system.constraint_jacobian_product_derivative(t, q, w, o)
-        })
+        match which {
+            Product::Mass => evaluate("mass_matrix_product_derivative", t, &mut self.dmw_dq, |o| {
+                system.mass_matrix_product_derivative(t, q, x, o)
+            }),
+            Product::ConstraintTranspose => evaluate(
+                "constraint_jacobian_transpose_product_derivative",
+                t,
+                &mut self.dgtmu_dq,
+                |o| system.constraint_jacobian_transpose_product_derivative(t, q, x, o),
+            ),
+            Product::Constraint => evaluate(
+                "constraint_jacobian_product_derivative",
+                t,
+                &mut self.dgw_dq,
+                |o| system.constraint_jacobian_product_derivative(t, q, x, o),
+            ),
+        }
     }
 
     /// `dgv_dq = ∂(G(q) v)/∂q + ∂Φ_t/∂q`: the `q`-derivative of the velocity constraint
@@ -252,14 +251,12 @@ impl Derivatives {
         q: &[f64],
         v: &[f64],
     ) -> Result<(), DaeError> {
-        let callback = "gamma_jacobians";
-        self.dgamma_dq.fill(0.0);
-        self.dgamma_dv.fill(0.0);
-        system
-            .gamma_jacobians(t, q, v, self.dgamma_dq.as_mut(), self.dgamma_dv.as_mut())
-            .map_err(|e| callback_error(callback, t, e))?;
-        finite_matrix(callback, t, &self.dgamma_dq)?;
-        finite_matrix(callback, t, &self.dgamma_dv)
+        evaluate_pair(
+            "gamma_jacobians",
+            t,
+            (&mut self.dgamma_dq, &mut self.dgamma_dv),
+            |a, b| system.gamma_jacobians(t, q, v, a, b),
+        )
     }
 
     /// `M(q)` and `G(q)` into `mass` and `g`.

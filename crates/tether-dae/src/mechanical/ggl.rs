@@ -45,7 +45,7 @@ use faer::MatMut;
 
 use super::consistent::formulation_start;
 use super::derivative_check::DerivativeCheck;
-use super::derivatives::Derivatives;
+use super::derivatives::{Derivatives, Product};
 use super::index3::{dynamics_and_position_rows, ResidualBuffers};
 use super::workspace::MechanicalWorkspace;
 use crate::{DaeError, EvalError, EvalResult, ImplicitDae, MechanicalSystem, VariableKind};
@@ -70,22 +70,7 @@ impl<S: MechanicalSystem> GglDae<S> {
         }
     }
 
-    /// The same formulation with its derivative hooks compared with central differences at
-    /// the first evaluation of [`ImplicitDae::jacobian_parts`] ([`super::check_derivatives`]);
-    /// a mismatch stops the solve with [`DaeError::DerivativeMismatch`].
-    ///
-    /// # Errors
-    /// [`DaeError::InvalidOption`] for invalid tolerances or a system without derivative
-    /// hooks.
-    pub fn with_derivative_check(mut self, check: DerivativeCheck) -> Result<Self, DaeError> {
-        self.derivatives.set_check(check)?;
-        Ok(self)
-    }
-
-    /// The mechanical system.
-    pub fn system(&self) -> &S {
-        &self.system
-    }
+    derivative_check_and_system!("the first evaluation of [`ImplicitDae::jacobian_parts`]");
 
     /// The index of every component for [`crate::BdfOptions::variable_index`] (scaled error
     /// control): 1 for `q, v`, 2 for `λ, μ` (length `2n + 2m`). With it the multipliers'
@@ -99,24 +84,7 @@ impl<S: MechanicalSystem> GglDae<S> {
         index
     }
 
-    /// The state `y = (q, v, λ, 0)` and derivative `y' = (v, v̇, 0, 0)` at a consistent
-    /// `(q, v)`, with `v̇, λ` from the index-1 saddle-point system.
-    ///
-    /// # Errors
-    /// Wrong lengths, and every error of [`MechanicalWorkspace::accelerations`].
-    pub fn consistent_derivative(
-        &mut self,
-        t: f64,
-        q: &[f64],
-        v: &[f64],
-        y: &mut [f64],
-        yp: &mut [f64],
-    ) -> Result<(), DaeError> {
-        let mut workspace = MechanicalWorkspace::for_system(&self.system);
-        let dim = self.dim();
-        let system = &mut self.system;
-        formulation_start(&mut workspace, system, (t, q, v), (y, yp), dim, None)
-    }
+    consistent_derivative_from_index1!("`y = (q, v, λ, 0)`, `y' = (v, v̇, 0, 0)`");
 }
 
 impl<S: MechanicalSystem> ImplicitDae for GglDae<S> {
@@ -170,19 +138,9 @@ impl<S: MechanicalSystem> ImplicitDae for GglDae<S> {
         let vp = &yp[n..2 * n];
         let d = &mut self.derivatives;
         let system = &mut self.system;
-        d.begin(system, t, q, v)
-            .and_then(|()| {
-                dynamics_and_position_rows(
-                    d,
-                    system,
-                    (t, q, v, vp),
-                    lambda,
-                    2 * n,
-                    &mut dfdy,
-                    &mut dfdyp,
-                )
-            })
-            .and_then(|()| d.transpose_product(system, t, q, mu))
+        let parts = (&mut dfdy, &mut dfdyp);
+        dynamics_and_position_rows(d, system, (t, q, v, vp), lambda, parts)
+            .and_then(|()| d.product(Product::ConstraintTranspose, system, t, q, mu))
             .and_then(|()| d.velocity_constraint(system, t, q, v))
             .map_err(EvalError::from_source)?;
         let mu_col = 2 * n + m;

@@ -83,17 +83,7 @@ impl<S: MechanicalSystem> Index1Ode<S> {
         }
     }
 
-    /// The same formulation with its derivative hooks compared with central differences at
-    /// the first Jacobian ([`super::check_derivatives`]); a mismatch stops the solve with
-    /// [`DaeError::DerivativeMismatch`].
-    ///
-    /// # Errors
-    /// [`DaeError::InvalidOption`] for invalid tolerances or a system without derivative
-    /// hooks.
-    pub fn with_derivative_check(mut self, check: DerivativeCheck) -> Result<Self, DaeError> {
-        self.derivatives.set_check(check)?;
-        Ok(self)
-    }
+    derivative_check_and_system!("the first Jacobian");
 
     /// Index 1 with Baumgarte stabilisation `γ − 2α (G v + Φ_t) − β² Φ`.
     ///
@@ -112,11 +102,6 @@ impl<S: MechanicalSystem> Index1Ode<S> {
         let mut ode = Self::new(system);
         ode.baumgarte = Some(baumgarte);
         Ok(ode)
-    }
-
-    /// The mechanical system.
-    pub fn system(&self) -> &S {
-        &self.system
     }
 
     /// The mechanical system, mutably (e.g. to change its inputs between solves).
@@ -185,20 +170,6 @@ impl<S: MechanicalSystem> OdeSystem for Index1Ode<S> {
         let n = self.system.n();
         let (q, v) = y.split_at(n);
         let system = &mut self.system;
-        self.derivatives
-            .begin(system, t, q, v)
-            .and_then(|()| {
-                self.workspace.accelerations(
-                    system,
-                    t,
-                    q,
-                    v,
-                    self.baumgarte,
-                    &mut self.vdot,
-                    &mut self.lambda,
-                )
-            })
-            .map_err(EvalError::from_source)?;
         for j in 0..n {
             for i in 0..n {
                 jac[(i, j)] = 0.0;
@@ -208,14 +179,12 @@ impl<S: MechanicalSystem> OdeSystem for Index1Ode<S> {
         let (_, bottom) = jac.split_at_row_mut(n);
         let (da_dq, da_dv) = bottom.split_at_col_mut(n);
         acceleration_jacobian(
-            &mut self.workspace,
-            &mut self.derivatives,
+            (&mut self.workspace, &mut self.derivatives),
             system,
             (t, q, v),
-            (&self.vdot, &self.lambda),
             self.baumgarte,
-            da_dq,
-            da_dv,
+            (&mut self.vdot, &mut self.lambda),
+            (da_dq, da_dv),
         )
         .map_err(EvalError::from_source)
     }

@@ -47,7 +47,7 @@ use faer::{Mat, MatMut};
 
 use super::consistent::formulation_start;
 use super::derivative_check::DerivativeCheck;
-use super::derivatives::Derivatives;
+use super::derivatives::{Derivatives, Product};
 use super::workspace::MechanicalWorkspace;
 use crate::{DaeError, EvalError, EvalResult, ImplicitDae, MechanicalSystem, VariableKind};
 
@@ -106,25 +106,25 @@ impl ResidualBuffers {
     }
 }
 
-/// Writes the rows of the dynamics `F₂ = M(q) v' − f − G(q)ᵀ λ` into `∂F/∂y` and `∂F/∂y'`
-/// (both zeroed by the caller; rows `n..2n`, columns `q: 0..n`, `v: n..2n`, `λ` from
-/// `lambda_col`, `v': n..2n`), and the rows of `Φ` (rows `2n..2n+m`: `G` in the columns of
-/// `q`); leaves `M(q)`, `G(q)` in `d.mass`, `d.g`.
-#[allow(clippy::too_many_arguments)]
+/// Begins a matrix formation at `(t, q, v)` ([`Derivatives::begin`]) and writes the rows of
+/// the dynamics `F₂ = M(q) v' − f − G(q)ᵀ λ` into `∂F/∂y` and `∂F/∂y'` (both zeroed by the
+/// caller; rows `n..2n`, columns `q: 0..n`, `v: n..2n`, `λ: 2n..2n+m`, `v': n..2n`), and the
+/// rows of `Φ` (rows `2n..2n+m`: `G` in the columns of `q`); leaves `M(q)`, `G(q)` in `d.mass`,
+/// `d.g`.
 pub(crate) fn dynamics_and_position_rows<S: MechanicalSystem + ?Sized>(
     d: &mut Derivatives,
     system: &mut S,
     (t, q, v, vp): (f64, &[f64], &[f64], &[f64]),
     lambda: &[f64],
-    lambda_col: usize,
-    dfdy: &mut MatMut<'_, f64>,
-    dfdyp: &mut MatMut<'_, f64>,
+    (dfdy, dfdyp): (&mut MatMut<'_, f64>, &mut MatMut<'_, f64>),
 ) -> Result<(), DaeError> {
     let (n, m) = (q.len(), lambda.len());
+    let lambda_col = 2 * n;
+    d.begin(system, t, q, v)?;
     d.mass_and_constraint_jacobian(system, t, q)?;
     d.forces(system, t, q, v)?;
-    d.mass_product(system, t, q, vp)?;
-    d.transpose_product(system, t, q, lambda)?;
+    d.product(Product::Mass, system, t, q, vp)?;
+    d.product(Product::ConstraintTranspose, system, t, q, lambda)?;
     for j in 0..n {
         for i in 0..n {
             dfdy[(n + i, j)] = d.dmw_dq[(i, j)] - d.df_dq[(i, j)] - d.dgtmu_dq[(i, j)];
@@ -161,17 +161,7 @@ impl<S: MechanicalSystem> Index3Dae<S> {
         }
     }
 
-    /// The same formulation with its derivative hooks compared with central differences at
-    /// the first evaluation of [`ImplicitDae::jacobian_parts`] ([`super::check_derivatives`]);
-    /// a mismatch stops the solve with [`DaeError::DerivativeMismatch`].
-    ///
-    /// # Errors
-    /// [`DaeError::InvalidOption`] for invalid tolerances or a system without derivative
-    /// hooks.
-    pub fn with_derivative_check(mut self, check: DerivativeCheck) -> Result<Self, DaeError> {
-        self.derivatives.set_check(check)?;
-        Ok(self)
-    }
+    derivative_check_and_system!("the first evaluation of [`ImplicitDae::jacobian_parts`]");
 
     /// As [`Index3Dae::new`] but with the velocities (index-2 variables) also reported as
     /// [`VariableKind::Algebraic`], so that with `suppress_algebraic` only the positions take
@@ -181,11 +171,6 @@ impl<S: MechanicalSystem> Index3Dae<S> {
         let mut dae = Self::new(system);
         dae.velocities_algebraic = true;
         dae
-    }
-
-    /// The mechanical system.
-    pub fn system(&self) -> &S {
-        &self.system
     }
 
     /// The index of every component for [`crate::BdfOptions::variable_index`] (scaled error
@@ -199,24 +184,7 @@ impl<S: MechanicalSystem> Index3Dae<S> {
         index
     }
 
-    /// The state `y = (q, v, λ)` and derivative `y' = (v, v̇, 0)` at a consistent `(q, v)`,
-    /// with `v̇, λ` from the index-1 saddle-point system.
-    ///
-    /// # Errors
-    /// Wrong lengths, and every error of [`MechanicalWorkspace::accelerations`].
-    pub fn consistent_derivative(
-        &mut self,
-        t: f64,
-        q: &[f64],
-        v: &[f64],
-        y: &mut [f64],
-        yp: &mut [f64],
-    ) -> Result<(), DaeError> {
-        let mut workspace = MechanicalWorkspace::for_system(&self.system);
-        let dim = self.dim();
-        let system = &mut self.system;
-        formulation_start(&mut workspace, system, (t, q, v), (y, yp), dim, None)
-    }
+    consistent_derivative_from_index1!("`y = (q, v, λ)`, `y' = (v, v̇, 0)`");
 }
 
 impl<S: MechanicalSystem> ImplicitDae for Index3Dae<S> {
@@ -257,18 +225,8 @@ impl<S: MechanicalSystem> ImplicitDae for Index3Dae<S> {
         let vp = &yp[n..2 * n];
         let d = &mut self.derivatives;
         let system = &mut self.system;
-        d.begin(system, t, q, v)
-            .and_then(|()| {
-                dynamics_and_position_rows(
-                    d,
-                    system,
-                    (t, q, v, vp),
-                    lambda,
-                    2 * n,
-                    &mut dfdy,
-                    &mut dfdyp,
-                )
-            })
+        let parts = (&mut dfdy, &mut dfdyp);
+        dynamics_and_position_rows(d, system, (t, q, v, vp), lambda, parts)
             .map_err(EvalError::from_source)?;
         for i in 0..n {
             dfdy[(i, n + i)] = -1.0;

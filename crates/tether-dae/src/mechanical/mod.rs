@@ -52,6 +52,67 @@
 //! Dense outputs between projected steps satisfy the constraints only to the interpolation
 //! error. Rank-deficient (redundant) constraints are rejected, not handled.
 
+/// The derivative-check constructor of a formulation holding `system: S` and
+/// `derivatives: Derivatives`, and the accessor of its system; `$when` says when the check runs.
+macro_rules! derivative_check_and_system {
+    ($when:literal) => {
+        #[doc = concat!(
+            "The same formulation with its derivative hooks compared with central differences at\n",
+            $when,
+            " ([`super::check_derivatives`]); a mismatch stops the solve with\n",
+            "[`DaeError::DerivativeMismatch`].\n\n",
+            "# Errors\n",
+            "[`DaeError::InvalidOption`] for invalid tolerances or a system without derivative\n",
+            "hooks."
+        )]
+        pub fn with_derivative_check(mut self, check: DerivativeCheck) -> Result<Self, DaeError> {
+            self.derivatives.set_check(check)?;
+            Ok(self)
+        }
+
+        /// The mechanical system.
+        pub fn system(&self) -> &S {
+            &self.system
+        }
+    };
+}
+
+/// `consistent_derivative` of a formulation whose start is the index-1 solution `v̇, λ`;
+/// `$layout` names the state and derivative. Without `workspace, lambda` it uses a workspace of
+/// its own; with them, the formulation's `self.workspace` and keeps `λ` in `self.lambda`.
+macro_rules! consistent_derivative_from_index1 {
+    ($layout:literal $(, $workspace:ident, $lambda:ident)?) => {
+        #[doc = concat!(
+            "Writes ", $layout, " at a consistent `(q, v)`, with `v̇, λ` from the index-1\n",
+            "saddle-point system.\n\n",
+            "# Errors\n",
+            "Wrong lengths, and every error of [`MechanicalWorkspace::accelerations`]."
+        )]
+        pub fn consistent_derivative(
+            &mut self,
+            t: f64,
+            q: &[f64],
+            v: &[f64],
+            y: &mut [f64],
+            yp: &mut [f64],
+        ) -> Result<(), DaeError> {
+            let dim = self.dim();
+            let mut own: Option<MechanicalWorkspace> = None;
+            let (workspace, lambda): (&mut MechanicalWorkspace, Option<&mut [f64]>) =
+                consistent_derivative_from_index1!(@parts self, own $(, $workspace, $lambda)?);
+            let system = &mut self.system;
+            formulation_start(workspace, system, (t, q, v), (y, yp), dim, lambda)
+        }
+    };
+    (@parts $this:ident, $own:ident) => {
+        ($own.insert(MechanicalWorkspace::for_system(&$this.system)), None)
+    };
+    (@parts $this:ident, $own:ident, $workspace:ident, $lambda:ident) => {{
+        let _ = &mut $own;
+        (&mut $this.$workspace, Some($this.$lambda.as_mut_slice()))
+    }};
+}
+
 mod acceleration_jacobian;
 pub mod consistent;
 pub mod derivative_check;

@@ -74,44 +74,14 @@ impl<S: MechanicalSystem> OverdeterminedMechanical<S> {
         }
     }
 
-    /// The same formulation with its derivative hooks compared with central differences at
-    /// the first evaluation of a matrix ([`super::check_derivatives`]); a mismatch stops the
-    /// solve with [`DaeError::DerivativeMismatch`].
-    ///
-    /// # Errors
-    /// [`DaeError::InvalidOption`] for invalid tolerances or a system without derivative
-    /// hooks.
-    pub fn with_derivative_check(mut self, check: DerivativeCheck) -> Result<Self, DaeError> {
-        self.derivatives.set_check(check)?;
-        Ok(self)
-    }
-
-    /// The mechanical system.
-    pub fn system(&self) -> &S {
-        &self.system
-    }
+    derivative_check_and_system!("the first evaluation of a matrix");
 
     /// The workspace with its counters.
     pub fn workspace(&self) -> &MechanicalWorkspace {
         &self.workspace
     }
 
-    /// Writes `y = (q, v)` and `y' = (v, a(t, q, v))` for a consistent `(q, v)`.
-    ///
-    /// # Errors
-    /// Wrong lengths and every error of [`MechanicalWorkspace::accelerations`].
-    pub fn consistent_derivative(
-        &mut self,
-        t: f64,
-        q: &[f64],
-        v: &[f64],
-        y: &mut [f64],
-        yp: &mut [f64],
-    ) -> Result<(), DaeError> {
-        let dim = self.dim();
-        let (system, lambda) = (&mut self.system, Some(self.lambda.as_mut_slice()));
-        formulation_start(&mut self.workspace, system, (t, q, v), (y, yp), dim, lambda)
-    }
+    consistent_derivative_from_index1!("`y = (q, v)` and `y' = (v, v̇)`", workspace, lambda);
 
     /// Writes the multipliers `λ(t, y)` (m) of the index-1 system at `y = (q, v)`.
     ///
@@ -167,32 +137,16 @@ impl<S: MechanicalSystem> ImplicitDae for OverdeterminedMechanical<S> {
         let n = self.system.n();
         let (q, v) = y.split_at(n);
         let system = &mut self.system;
-        self.derivatives
-            .begin(system, t, q, v)
-            .and_then(|()| {
-                self.workspace.accelerations(
-                    system,
-                    t,
-                    q,
-                    v,
-                    None,
-                    &mut self.vdot,
-                    &mut self.lambda,
-                )
-            })
-            .map_err(EvalError::from_source)?;
         {
             let (_, bottom) = jac.as_mut().split_at_row_mut(n);
             let (da_dq, da_dv) = bottom.split_at_col_mut(n);
             acceleration_jacobian(
-                &mut self.workspace,
-                &mut self.derivatives,
+                (&mut self.workspace, &mut self.derivatives),
                 system,
                 (t, q, v),
-                (&self.vdot, &self.lambda),
                 None,
-                da_dq,
-                da_dv,
+                (&mut self.vdot, &mut self.lambda),
+                (da_dq, da_dv),
             )
             .map_err(EvalError::from_source)?;
         }
