@@ -219,6 +219,7 @@ impl DescriptorModel {
             descriptor: self.clone(),
             data: self.data(),
             input,
+            positions_at: PositionsAt::new(self.model.nq()),
         }
     }
 
@@ -487,6 +488,45 @@ pub struct DescriptorSystem<U> {
     descriptor: DescriptorModel,
     data: DescriptorData,
     input: U,
+    /// The point `(t, q)` at which `data.constraints` holds Φ, Φ_t and G from a full
+    /// evaluation, if it does: `constraint_jacobian` and `constraint_time_derivative` at the
+    /// same point (a projection's residual evaluation calls both) reuse it.
+    positions_at: PositionsAt,
+}
+
+/// The point of the last full constraint evaluation at rest (see [`DescriptorSystem`]).
+#[derive(Debug, Clone)]
+struct PositionsAt {
+    valid: bool,
+    t: f64,
+    q: Vec<f64>,
+}
+
+impl PositionsAt {
+    fn new(nq: usize) -> Self {
+        Self {
+            valid: false,
+            t: 0.0,
+            q: vec![0.0; nq],
+        }
+    }
+
+    /// Whether the data hold the evaluation at `(t, q)` (bitwise equal).
+    fn holds(&self, t: f64, q: &[f64]) -> bool {
+        self.valid
+            && self.t.to_bits() == t.to_bits()
+            && self
+                .q
+                .iter()
+                .zip(q)
+                .all(|(a, b)| a.to_bits() == b.to_bits())
+    }
+
+    fn set(&mut self, t: f64, q: &[f64]) {
+        self.valid = true;
+        self.t = t;
+        self.q.copy_from_slice(q);
+    }
 }
 
 impl<U> std::fmt::Debug for DescriptorSystem<U> {
@@ -508,6 +548,7 @@ impl<U: TorqueInput> DescriptorSystem<U> {
     }
     /// The buffers, to call the [`DescriptorModel`] methods with.
     pub fn data_mut(&mut self) -> &mut DescriptorData {
+        self.positions_at.valid = false;
         &mut self.data
     }
     /// The torque input.
@@ -521,6 +562,7 @@ impl<U: TorqueInput> DescriptorSystem<U> {
     /// The description, the buffers and the input at once (to call the [`DescriptorModel`]
     /// methods on this system's data).
     pub fn parts_mut(&mut self) -> (&DescriptorModel, &mut DescriptorData, &mut U) {
+        self.positions_at.valid = false;
         (&self.descriptor, &mut self.data, &mut self.input)
     }
     /// The torque input, consuming the system.
@@ -537,6 +579,7 @@ impl<U: TorqueInput> DescriptorSystem<U> {
         q: &[f64],
         v: &[f64],
     ) -> Result<(DVector<f64>, DVector<f64>), ConstrainedError> {
+        self.positions_at.valid = false;
         self.descriptor
             .forward_dynamics(&mut self.data, &mut self.input, t, q, v)
     }
@@ -551,15 +594,20 @@ impl<U: TorqueInput> DescriptorSystem<U> {
         q: &[f64],
         v: &[f64],
     ) -> Result<&ConstraintData, ConstrainedError> {
+        self.positions_at.valid = false;
         self.descriptor
             .evaluate_constraints(&mut self.data, t, q, v)
     }
 
-    /// The constraint data at `(t, q, 0)`.
+    /// The constraint data at `(t, q, 0)`, evaluated unless the data hold them already.
     fn positions(&mut self, t: f64, q: &[f64]) -> Result<&ConstraintData, EvalError> {
-        self.descriptor
-            .evaluate_positions(&mut self.data, t, q)
-            .map_err(eval_err)?;
+        if !self.positions_at.holds(t, q) {
+            self.positions_at.valid = false;
+            self.descriptor
+                .evaluate_positions(&mut self.data, t, q)
+                .map_err(eval_err)?;
+            self.positions_at.set(t, q);
+        }
         Ok(&self.data.constraints)
     }
 }
@@ -606,7 +654,19 @@ impl<U: TorqueInput> MechanicalSystem for DescriptorSystem<U> {
     }
 
     fn constraint(&mut self, t: f64, q: &[f64], phi: &mut [f64]) -> EvalResult {
-        phi.copy_from_slice(self.positions(t, q)?.residual().as_slice());
+        // Φ and Φ_t at the point the data hold keep them consistent; elsewhere G goes stale.
+        if !self.positions_at.holds(t, q) {
+            self.positions_at.valid = false;
+        }
+        let DescriptorData {
+            rbd, constraints, ..
+        } = &mut self.data;
+        let d = &self.descriptor;
+        let residual = d
+            .stack
+            .evaluate_residual(&d.model, rbd, constraints, t, q)
+            .map_err(eval_err)?;
+        phi.copy_from_slice(residual.as_slice());
         Ok(())
     }
 
@@ -626,11 +686,14 @@ impl<U: TorqueInput> MechanicalSystem for DescriptorSystem<U> {
     }
 
     fn gamma(&mut self, t: f64, q: &[f64], v: &[f64], gamma: &mut [f64]) -> EvalResult {
+        self.positions_at.valid = false;
         let c = self
             .descriptor
             .evaluate_constraints(&mut self.data, t, q, v)
             .map_err(eval_err)?;
         gamma.copy_from_slice(c.gamma().as_slice());
+        // A full evaluation: Φ, Φ_t and G at (t, q) do not depend on v.
+        self.positions_at.set(t, q);
         Ok(())
     }
 }
@@ -682,6 +745,38 @@ mod tests {
             assert!((a2 - &a).amax() < 1e-9, "velocity_terms {velocity_terms}");
             assert!((l2 - &lambda).amax() < 1e-9);
         }
+    }
+
+    #[test]
+    fn constraint_callbacks_reuse_only_the_point_they_evaluated() {
+        let (dm, _, _) = peg_model(DescriptorOptions::default());
+        let (q1, v, _) = generic_state();
+        let q2: Vec<f64> = q1.iter().map(|x| x + 0.05).collect();
+        let mut system = dm.system(HeldTorque::new(DVector::zeros(6)));
+        let fresh = |q: &[f64]| {
+            let mut data = dm.data();
+            dm.evaluate_constraints(&mut data, 0.0, q, &v)
+                .unwrap()
+                .jacobian()
+                .clone()
+        };
+        let mut g = faer::Mat::<f64>::zeros(4, 6);
+        let as_dmatrix = |g: &faer::Mat<f64>| DMatrix::from_fn(4, 6, |i, j| g[(i, j)]);
+        let mut phi = [0.0; 4];
+        system.constraint_jacobian(0.0, &q1, g.as_mut()).unwrap();
+        system.constraint(0.0, &q2, &mut phi).unwrap();
+        system.constraint_jacobian(0.0, &q2, g.as_mut()).unwrap();
+        assert_eq!(as_dmatrix(&g), fresh(&q2));
+        system.gamma(0.0, &q1, &v, &mut phi).unwrap();
+        system.constraint_jacobian(0.0, &q1, g.as_mut()).unwrap();
+        assert_eq!(as_dmatrix(&g), fresh(&q1));
+        system.constraint_jacobian(0.5, &q1, g.as_mut()).unwrap();
+        system.constraint(0.0, &q2, &mut phi).unwrap();
+        let mut expected = [0.0; 4];
+        dm.system(HeldTorque::new(DVector::zeros(6)))
+            .constraint(0.0, &q2, &mut expected)
+            .unwrap();
+        assert_eq!(phi, expected);
     }
 
     #[test]

@@ -278,6 +278,44 @@ impl ConstraintStack {
         Ok(out)
     }
 
+    /// Evaluates Φ and Φ_t only at `(t, q)` into `out` and returns Φ: forward kinematics
+    /// without velocities and the frames' placements, no Jacobian and no bias — the evaluation
+    /// of a projection's residual. The other quantities of `out` (G, γ) are left as they are.
+    ///
+    /// # Errors
+    /// As [`ConstraintStack::evaluate`].
+    pub fn evaluate_residual<'d>(
+        &self,
+        model: &Model,
+        data: &mut Data,
+        out: &'d mut ConstraintData,
+        t: f64,
+        q: &[f64],
+    ) -> Result<&'d nalgebra::DVector<f64>, ConstrainedError> {
+        self.check_model(model)?;
+        self.check_data(out)?;
+        check_len("q", model.nq(), q.len())?;
+        forward_kinematics(model, data, q, None, None)?;
+        let b = out.buffers_mut();
+        for (slot, &frame) in self.frames.iter().enumerate() {
+            b.placements[slot] = frame_placement(model, data, frame);
+        }
+        // Φ and Φ_t do not depend on the twist: rows evaluated at rest.
+        let at_rest = nalgebra::Vector6::zeros();
+        let mut row0 = 0;
+        for (c, &slot) in self.constraints.iter().zip(&self.constraint_frame) {
+            let dim = c.dim();
+            let rows = &mut b.rows[row0..row0 + dim];
+            c.evaluate(t, &b.placements[slot], &at_rest, rows)?;
+            for (i, row) in rows.iter().enumerate() {
+                b.residual[row0 + i] = row.residual;
+                b.time_derivative[row0 + i] = row.time_derivative;
+            }
+            row0 += dim;
+        }
+        Ok(&b.residual)
+    }
+
     /// Checks that G in `data` has full row rank; returns the rank m.
     ///
     /// # Errors
@@ -475,6 +513,26 @@ mod tests {
         println!("G error {eg:e}, gamma error {egamma:e}");
         assert!(eg < 1e-7, "G error {eg:e}");
         assert!(egamma < 1e-5, "gamma error {egamma:e}");
+    }
+
+    #[test]
+    fn residual_only_evaluation_matches_the_full_one() {
+        let model = puma();
+        let mut stack = ConstraintStack::new(&model);
+        stack.extend(&model, every_family()).unwrap();
+        let (q, v, _) = generic_state();
+        let mut data = Data::new(&model);
+        let mut full = stack.data();
+        let expected = stack
+            .evaluate(&model, &mut data, &mut full, 0.3, &q, &v)
+            .unwrap()
+            .clone();
+        let mut only = stack.data();
+        let phi = stack
+            .evaluate_residual(&model, &mut data, &mut only, 0.3, &q)
+            .unwrap();
+        assert_eq!(phi, expected.residual());
+        assert_eq!(only.time_derivative(), expected.time_derivative());
     }
 
     #[test]
