@@ -13,7 +13,8 @@
 //! feed-forward torque is the reduced model's inverse dynamics `τ = A Z_d + Cx`; by the
 //! agreement tests it equals the descriptor model's `M q̈ + h − Gᵀλ_d`.
 //!
-//! Allocation: each query allocates the few small vectors of one Newton solve.
+//! Allocation: each query allocates the few small vectors of one Newton solve; the torque input
+//! computes τ_d once per distinct time and repeats it for the other states at that time.
 
 use std::sync::Arc;
 
@@ -52,6 +53,9 @@ pub struct DesiredTrajectory<M> {
     inverse: ReducedTaskModel,
     inverse_data: ReducedData,
     grid: Arc<Vec<DVector<f64>>>,
+    /// The last feed-forward torque of [`TorqueInput::torque`] and its time: an integrator
+    /// evaluates many states at one time (Newton iterations, difference columns).
+    last_torque: Option<(f64, Vector6<f64>)>,
 }
 
 impl<M: std::fmt::Debug> std::fmt::Debug for DesiredTrajectory<M> {
@@ -73,6 +77,7 @@ impl<M: TaskMotion + Clone> Clone for DesiredTrajectory<M> {
             inverse: self.inverse.clone(),
             inverse_data: self.inverse.data(),
             grid: Arc::clone(&self.grid),
+            last_torque: None,
         }
     }
 }
@@ -128,6 +133,7 @@ impl<M: TaskMotion> DesiredTrajectory<M> {
             inverse_data: inverse.data(),
             inverse,
             grid: Arc::new(grid),
+            last_torque: None,
         })
     }
 
@@ -168,7 +174,7 @@ impl<M: TaskMotion> DesiredTrajectory<M> {
 }
 
 impl<M: TaskMotion> TorqueInput for DesiredTrajectory<M> {
-    /// Open loop: τ_d(t), whatever the state.
+    /// Open loop: τ_d(t), whatever the state (computed once per distinct t).
     fn torque(
         &mut self,
         t: f64,
@@ -176,7 +182,14 @@ impl<M: TaskMotion> TorqueInput for DesiredTrajectory<M> {
         _v: &[f64],
         tau: &mut [f64],
     ) -> Result<(), ConstrainedError> {
-        let out = self.torque_at(t)?;
+        let out = match self.last_torque {
+            Some((last, out)) if last.to_bits() == t.to_bits() => out,
+            _ => {
+                let out = self.torque_at(t)?;
+                self.last_torque = Some((t, out));
+                out
+            }
+        };
         tau.copy_from_slice(out.as_slice());
         Ok(())
     }
@@ -186,6 +199,20 @@ impl<M: TaskMotion> TorqueInput for DesiredTrajectory<M> {
 mod tests {
     use super::*;
     use crate::test_models::{puma, LineMotion};
+
+    #[test]
+    fn repeated_torque_queries_return_the_torque_of_their_time() {
+        let model = puma();
+        let motion = LineMotion::new(&model);
+        let mut d = DesiredTrajectory::new(model, "tool", motion).unwrap();
+        let (q, v) = ([0.0; 6], [0.0; 6]);
+        let mut tau = [0.0; 6];
+        for t in [0.4, 0.4, 1.3, 0.4, 1.3, 1.3] {
+            d.torque(t, &q, &v, &mut tau).unwrap();
+            let fresh = d.torque_at(t).unwrap();
+            assert_eq!(tau.as_slice(), fresh.as_slice(), "t = {t}");
+        }
+    }
 
     #[test]
     fn queries_in_any_order_stay_on_the_start_branch() {
