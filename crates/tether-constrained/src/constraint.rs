@@ -18,11 +18,23 @@
 //! constraint force of row `i` is `G_iᵀ λ_i = Jᵀ (c_i λ_i)`, `c_i λ_i` is also the wrench
 //! (force at the frame origin, moment; world axes) the row exerts on the frame.
 //!
+//! # Second-order geometry (optional)
+//!
+//! The derivatives of `G`, `γ` and `Φ_t` with respect to `q` and `q̇` (the derivative hooks of
+//! `tether_dae::MechanicalSystem`) need the first derivatives of `c_i`, `d_i` and `Φ_t,i` in the
+//! frame's pose and twist ([`RowDerivatives`], [`HolonomicConstraint::evaluate_derivatives`]).
+//! A pose perturbation `δX = [δp; δθ]` moves the frame to `(exp([δθ]×) R, p + δp)`: `δθ` is a
+//! small rotation in WORLD axes, so that along a motion `Ẋ = [V; Ω]` and the derivative of a
+//! pose function `f` is `ḟ = (∂f/∂X) [V; Ω]`. Differentiating `c_i` (itself `∂Φ_i/∂X`) this way
+//! gives `∂c_i/∂X`, which is not symmetric in its angular block in general (world-frame small
+//! rotations do not commute); the joint-space Hessians of the stack are nevertheless symmetric
+//! (docs/theory/constraint-derivatives.md).
+//!
 //! This split keeps the geometry of every constraint family independent of the robot model, so
 //! each can be checked against finite differences along an analytic rigid motion; the stack
 //! adds the robot.
 
-use nalgebra::{Isometry3, Vector6};
+use nalgebra::{Isometry3, Matrix6, Vector6};
 
 use crate::ConstrainedError;
 
@@ -47,6 +59,33 @@ impl ConstraintRow {
             gradient: Vector6::zeros(),
             time_derivative: 0.0,
             drift: 0.0,
+        }
+    }
+}
+
+/// The first derivatives of one row's `c_i`, `d_i` and `Φ_t,i` in the frame's pose
+/// `X = [p; θ]` (world-frame small rotation, see the module documentation) and twist
+/// `[V; Ω]`, at the pose, twist and time of [`HolonomicConstraint::evaluate_derivatives`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RowDerivatives {
+    /// `∂c_i/∂X` (6 × 6): column k is the derivative of `c_i` along the pose direction `e_k`.
+    pub gradient_jacobian: Matrix6<f64>,
+    /// `∂d_i/∂X` at fixed twist.
+    pub drift_pose_gradient: Vector6<f64>,
+    /// `∂d_i/∂[V; Ω]` at fixed pose.
+    pub drift_twist_gradient: Vector6<f64>,
+    /// `∂Φ_t,i/∂X` (zero for scleronomic constraints).
+    pub time_derivative_gradient: Vector6<f64>,
+}
+
+impl RowDerivatives {
+    /// Every derivative zero (the derivatives of a row with constant gradient and no drift).
+    pub fn zero() -> Self {
+        Self {
+            gradient_jacobian: Matrix6::zeros(),
+            drift_pose_gradient: Vector6::zeros(),
+            drift_twist_gradient: Vector6::zeros(),
+            time_derivative_gradient: Vector6::zeros(),
         }
     }
 }
@@ -77,6 +116,32 @@ pub trait HolonomicConstraint: std::fmt::Debug + Send + Sync {
         twist: &Vector6<f64>,
         rows: &mut [ConstraintRow],
     ) -> Result<(), ConstrainedError>;
+
+    /// Whether [`Self::evaluate_derivatives`] is implemented (default `false`: a stack holding
+    /// this constraint has no analytic derivatives, and integrators fall back to finite
+    /// differences).
+    fn has_derivatives(&self) -> bool {
+        false
+    }
+
+    /// Writes the [`RowDerivatives`] of every row at time `t` for the frame at
+    /// `world_from_frame` moving with `twist` (the arguments of [`Self::evaluate`]). `rows` has
+    /// length [`Self::dim`]. Allocates nothing.
+    ///
+    /// # Errors
+    /// [`ConstrainedError::DerivativesNotProvided`] (the default), or the errors of
+    /// [`Self::evaluate`].
+    fn evaluate_derivatives(
+        &self,
+        _t: f64,
+        _world_from_frame: &Isometry3<f64>,
+        _twist: &Vector6<f64>,
+        _rows: &mut [RowDerivatives],
+    ) -> Result<(), ConstrainedError> {
+        Err(ConstrainedError::DerivativesNotProvided {
+            frame: self.frame_name().to_string(),
+        })
+    }
 }
 
 /// Validates a direction (finite, non-zero) and returns it normalised.
@@ -212,5 +277,80 @@ pub(crate) mod testing {
             e2 = e2.max((d2 - a2).abs());
         }
         (e1, e2)
+    }
+
+    /// Checks the [`RowDerivatives`] of `c` at time `t` by central differences: along the
+    /// motion (`d/dt c_i = (∂c_i/∂X) [V; Ω]`, `d/dt d_i = (∂d_i/∂X) [V; Ω] + (∂d_i/∂[V; Ω])
+    /// [p̈; Ω̇]`), and at the pose and twist of the motion in each of the six pose directions
+    /// (`X ⊕ ±h e_k`, rotations `exp(±h [e_k]×) R` in world axes) and twist directions, which
+    /// determines every entry of `∂c_i/∂X`, `∂d_i/∂X`, `∂d_i/∂[V; Ω]` and `∂Φ_t,i/∂X`. Returns
+    /// the largest error.
+    pub(crate) fn check_row_derivatives(c: &dyn HolonomicConstraint, m: &Motion, t: f64) -> f64 {
+        assert!(c.has_derivatives());
+        let n = c.dim();
+        let eval = |s: f64, pose: &Isometry3<f64>, twist: &Vector6<f64>| {
+            let mut rows = vec![ConstraintRow::zero(); n];
+            c.evaluate(s, pose, twist, &mut rows).expect("evaluate");
+            rows
+        };
+        let (pose, twist, acc) = (m.placement(t), m.twist(t), m.acceleration(t));
+        let mut derivs = vec![RowDerivatives::zero(); n];
+        c.evaluate_derivatives(t, &pose, &twist, &mut derivs)
+            .expect("evaluate_derivatives");
+        let h = 1e-5;
+        let mut err: f64 = 0.0;
+        let mut compare = |plus: &[ConstraintRow], minus: &[ConstraintRow], dir: Dir| {
+            for i in 0..n {
+                let d = &derivs[i];
+                let dc = (plus[i].gradient - minus[i].gradient) / (2.0 * h);
+                let dd = (plus[i].drift - minus[i].drift) / (2.0 * h);
+                let dt = (plus[i].time_derivative - minus[i].time_derivative) / (2.0 * h);
+                let (ec, ed, et) = match dir {
+                    Dir::Motion => (
+                        (dc - d.gradient_jacobian * twist).amax(),
+                        dd - d.drift_pose_gradient.dot(&twist) - d.drift_twist_gradient.dot(&acc),
+                        0.0,
+                    ),
+                    Dir::Pose(k) => (
+                        (dc - d.gradient_jacobian.column(k)).amax(),
+                        dd - d.drift_pose_gradient[k],
+                        dt - d.time_derivative_gradient[k],
+                    ),
+                    Dir::Twist(k) => (dc.amax(), dd - d.drift_twist_gradient[k], dt),
+                };
+                err = err.max(ec).max(ed.abs()).max(et.abs());
+            }
+        };
+        let along = |s: f64| eval(s, &m.placement(s), &m.twist(s));
+        compare(&along(t + h), &along(t - h), Dir::Motion);
+        for k in 0..6 {
+            let moved = |sign: f64| {
+                let mut e = Vector3::zeros();
+                e[k % 3] = sign * h;
+                let mut p = pose;
+                if k < 3 {
+                    p.translation.vector += e;
+                } else {
+                    p.rotation = UnitQuaternion::from_scaled_axis(e) * p.rotation;
+                }
+                eval(t, &p, &twist)
+            };
+            compare(&moved(1.0), &moved(-1.0), Dir::Pose(k));
+            let turned = |sign: f64| {
+                let mut tw = twist;
+                tw[k] += sign * h;
+                eval(t, &pose, &tw)
+            };
+            compare(&turned(1.0), &turned(-1.0), Dir::Twist(k));
+        }
+        err
+    }
+
+    /// A direction of [`check_row_derivatives`].
+    #[derive(Clone, Copy)]
+    enum Dir {
+        Motion,
+        Pose(usize),
+        Twist(usize),
     }
 }

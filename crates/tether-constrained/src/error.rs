@@ -111,6 +111,13 @@ pub enum ConstrainedError {
         /// Final residual norm.
         residual: f64,
     },
+    /// A constraint of the stack provides no second-order geometry
+    /// ([`crate::HolonomicConstraint::evaluate_derivatives`]).
+    #[error("a constraint on frame `{frame}` provides no derivatives")]
+    DerivativesNotProvided {
+        /// The frame of the constraint.
+        frame: String,
+    },
     /// A non-finite value in an input or intermediate result.
     #[error("`{what}` is not finite")]
     NonFinite {

@@ -114,7 +114,7 @@ mod velocity;
 #[cfg(test)]
 mod test_models;
 
-pub use constraint::{ConstraintRow, HolonomicConstraint};
+pub use constraint::{ConstraintRow, HolonomicConstraint, RowDerivatives};
 pub use constraint_data::ConstraintData;
 pub use descriptor::{
     DescriptorData, DescriptorModel, DescriptorOptions, DescriptorSystem, HeldTorque, TorqueInput,

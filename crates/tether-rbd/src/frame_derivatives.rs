@@ -50,6 +50,8 @@ use crate::RbdError;
 #[derive(Clone, Debug)]
 pub struct FrameDerivatives {
     nv: usize,
+    body: usize,
+    origin: Vector3<f64>,
     placements: Vec<Se3>,
     velocities: Vec<Vector6<f64>>,
     accelerations: Vec<Vector6<f64>>,
@@ -71,6 +73,8 @@ impl FrameDerivatives {
         let columns = model.joint_nv.iter().sum();
         Self {
             nv,
+            body: 0,
+            origin: Vector3::zeros(),
             placements: vec![Se3::identity(); n],
             velocities: vec![Vector6::zeros(); n],
             accelerations: vec![Vector6::zeros(); n],
@@ -108,6 +112,58 @@ impl FrameDerivatives {
     /// `∂A/∂q̇` (6 × nv).
     pub fn acceleration_dv(&self) -> &DMatrix<f64> {
         &self.acceleration_dv
+    }
+
+    /// Adds `∂(Jᵀ W)/∂q` (nv × nv, tangent space, the wrench `W = (f, m)` at the frame origin
+    /// in world axes held fixed) at the configuration of the last
+    /// [`frame_kinematics_derivatives`] call into `out`: entry `(k, j) = Wᵀ ∂J_k/∂q_j`. With
+    /// `Wᵀ J_k = S_kᵀ F₀`, `F₀ = (f, m + p × f)` the wrench at the world origin:
+    ///
+    /// ```text
+    /// Wᵀ ∂J_k/∂q_j = (S_j × S_k)ᵀ F₀ [j ≼ k] + S_k,angᵀ (J_lin,j × f)
+    /// ```
+    ///
+    /// (`∂S_k/∂q_j = S_j × S_k` for `j ≼ k`, else 0; `∂F₀/∂q_j = (0, J_lin,j × f)`). Allocates
+    /// nothing.
+    ///
+    /// # Errors
+    /// [`RbdError::DimensionMismatch`] for an `out` that is not nv × nv or buffers of another
+    /// model; [`RbdError::NonFinite`] for a non-finite wrench.
+    pub fn add_jacobian_transpose_derivative(
+        &self,
+        model: &Model,
+        wrench: &Vector6<f64>,
+        out: &mut DMatrix<f64>,
+    ) -> Result<(), RbdError> {
+        self.check_fits(model)?;
+        check_vector("wrench", wrench.as_slice(), 6)?;
+        crate::jacobian::check_matrix("out", out, self.nv, self.nv)?;
+        let (f, p) = (linear(wrench), self.origin);
+        let n0 = angular(wrench) + p.cross(&f);
+        let f0 = Vector6::new(f.x, f.y, f.z, n0.x, n0.y, n0.z);
+        let mut kb = self.body;
+        while kb != 0 {
+            for kk in 0..model.joint_nv[kb] {
+                let sk = self.subspaces[self.col_start[kb] + kk];
+                let row = model.idx_v[kb] + kk;
+                let mut jb = self.body;
+                while jb != 0 {
+                    for jk in 0..model.joint_nv[jb] {
+                        let sj = self.subspaces[self.col_start[jb] + jk];
+                        let j_lin = linear(&sj) + angular(&sj).cross(&p);
+                        let mut entry = angular(&sk).dot(&j_lin.cross(&f));
+                        // On one support path, j ≼ k exactly when j ≤ k (parent(i) < i).
+                        if jb <= kb {
+                            entry += motion_cross(&sj, &sk).dot(&f0);
+                        }
+                        out[(row, model.idx_v[jb] + jk)] += entry;
+                    }
+                    jb = model.parents[jb];
+                }
+            }
+            kb = model.parents[kb];
+        }
+        Ok(())
     }
 
     fn check_fits(&self, model: &Model) -> Result<(), RbdError> {
@@ -174,6 +230,7 @@ pub fn frame_kinematics_derivatives(
 
     let ob = &out.placements[body];
     let p = ob.trans + ob.rot * model.frame_placements_se3[frame.0].trans;
+    (out.body, out.origin) = (body, p);
     let (nu, alpha) = (out.velocities[body], out.accelerations[body]);
     let omega = angular(&nu);
     let vp = linear(&nu) + omega.cross(&p);

@@ -5,11 +5,12 @@
 //! - V, A and J against `frame_jacobian` · v and `frame_classical_acceleration` (exact, `EXACT_TOL`);
 //! - `∂V/∂q`, `∂A/∂q`, `∂A/∂q̇`, `∂A/∂q̈ = J` against central differences of
 //!   `frame_jacobian` · v and `frame_classical_acceleration` (tangent space through
-//!   `Model::integrate`), tolerance `FD_TOL` relative to `max(1, max |entry|, max |f|)`.
+//!   `Model::integrate`), and `∂(Jᵀ W)/∂q` (fixed wrench W) against central differences of
+//!   `frame_jacobian`ᵀ W; tolerance `FD_TOL` relative to `max(1, max |entry|, max |f|)`.
 
 use std::sync::LazyLock;
 
-use nalgebra::{DMatrix, DVector, UnitQuaternion};
+use nalgebra::{DMatrix, DVector, UnitQuaternion, Vector6};
 use proptest::prelude::*;
 use tether_rbd::{
     frame_classical_acceleration, frame_jacobian, frame_kinematics_derivatives, Data,
@@ -167,6 +168,46 @@ proptest! {
     }
 }
 
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(CASES))]
+
+    #[test]
+    fn jacobian_transpose_derivative_matches_central_differences(
+        which in 0usize..4,
+        pick in 0.0f64..1.0,
+        p in prop::collection::vec(-1.0f64..1.0, NPARAM),
+    ) {
+        let model = &MODELS[which];
+        let frame = FrameId(1 + ((model.frames().len() - 1) as f64 * pick) as usize);
+        let (q, v, a) = random_state(model, &p);
+        let nv = model.nv();
+        let wrench = Vector6::from_fn(|i, _| 3.0 * p[(7 * i + 3) % NPARAM]);
+        let mut fd = FrameDerivatives::new(model);
+        frame_kinematics_derivatives(model, &mut fd, &q, &v, &a, frame).unwrap();
+        let mut analytic = DMatrix::from_element(nv, nv, 0.5);
+        fd.add_jacobian_transpose_derivative(model, &wrench, &mut analytic).unwrap();
+        analytic.add_scalar_mut(-0.5);
+        let mut data = Data::new(model);
+        let mut jtw = |q: &[f64]| {
+            let mut jac = DMatrix::zeros(6, nv);
+            frame_jacobian(model, &mut data, q, frame, LWA, &mut jac).unwrap();
+            jac.transpose() * DVector::from_column_slice(wrench.as_slice())
+        };
+        let f0 = jtw(&q);
+        let mut differences = DMatrix::zeros(nv, nv);
+        for k in 0..nv {
+            let mut e = vec![0.0; nv];
+            e[k] = 1.0;
+            let qp = model.integrate(&q, &e, FD_STEP).unwrap();
+            let qm = model.integrate(&q, &e, -FD_STEP).unwrap();
+            let col = (jtw(qp.as_slice()) - jtw(qm.as_slice())) / (2.0 * FD_STEP);
+            differences.set_column(k, &col);
+        }
+        let dev = fd_dev(&analytic, &differences, &f0);
+        prop_assert!(dev < FD_TOL, "d(J^T W)/dq: {:e}", dev);
+    }
+}
+
 #[test]
 fn wrong_inputs_are_typed_errors() {
     let (puma, panda) = (&MODELS[0], &MODELS[1]);
@@ -190,6 +231,11 @@ fn wrong_inputs_are_typed_errors() {
     let (qp, vp) = (vec![0.0; panda.nq()], vec![0.0; panda.nv()]);
     assert!(matches!(
         frame_kinematics_derivatives(panda, &mut fd, &qp, &vp, &vp, FrameId(1)),
+        Err(RbdError::DimensionMismatch { .. })
+    ));
+    let mut wrong = DMatrix::zeros(6, 5);
+    assert!(matches!(
+        fd.add_jacobian_transpose_derivative(puma, &Vector6::zeros(), &mut wrong),
         Err(RbdError::DimensionMismatch { .. })
     ));
 }

@@ -10,10 +10,18 @@
 //! Φ = aᵀ w − value,   c = [0; a × w],   d = ((Ω × a) × w)ᵀ Ω
 //! ```
 //! (`Φ̇ = wᵀ(Ω × a) = Ωᵀ (a × w)`). The row's reaction is a pure moment about `a × w`.
+//!
+//! Derivatives (`δa = δθ × a` for a world small rotation δθ): `δ(a × w) = (δθ × a) × w =
+//! [w]× [a]× δθ`, and `d = (Ω × a)ᵀ (w × Ω) = aᵀ k` with `k = (w × Ω) × Ω`, so
+//!
+//! ```text
+//! ∂c/∂X = [0 0; 0 [w]×[a]×],   ∂d/∂θ = a × k,   ∂d/∂Ω = a × (w × Ω) + (Ω × a) × w
+//! ```
+//! (`∂d/∂p = ∂d/∂V = 0`).
 
 use nalgebra::{Vector3, Vector6};
 
-use crate::constraint::{unit_direction, ConstraintRow};
+use crate::constraint::{unit_direction, ConstraintRow, RowDerivatives};
 use crate::constraints::family::{Family, FrameMotion, Label};
 use crate::constraints::invalid;
 use crate::ConstrainedError;
@@ -101,11 +109,34 @@ impl Family for AxisComponent {
         };
         Ok(())
     }
+    fn row_derivatives(
+        &self,
+        at: FrameMotion<'_>,
+        out: &mut [RowDerivatives],
+    ) -> Result<(), ConstrainedError> {
+        let a = at.pose.rotation * self.axis_in_frame;
+        let w = &self.direction;
+        let omega = at.angular_velocity();
+        let wxo = w.cross(&omega);
+        let mut d = RowDerivatives::zero();
+        d.gradient_jacobian
+            .fixed_view_mut::<3, 3>(3, 3)
+            .copy_from(&(w.cross_matrix() * a.cross_matrix()));
+        d.drift_pose_gradient
+            .fixed_rows_mut::<3>(3)
+            .copy_from(&a.cross(&wxo.cross(&omega)));
+        d.drift_twist_gradient
+            .fixed_rows_mut::<3>(3)
+            .copy_from(&(a.cross(&wxo) + omega.cross(&a).cross(w)));
+        out[0] = d;
+        Ok(())
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::constraint::HolonomicConstraint;
     use crate::constraints::assert_rows_match_finite_differences;
 
     #[test]
@@ -119,6 +150,21 @@ mod tests {
         )
         .unwrap();
         assert_rows_match_finite_differences(&c, &[-0.4, 0.0, 0.35]);
+    }
+
+    #[test]
+    fn angular_block_of_the_gradient_jacobian_is_not_symmetric() {
+        // [w]×[a]× − [a]×[w]× = [w × a]×: world-frame small rotations do not commute.
+        let c = AxisComponent::perpendicular("axis", "tool", Vector3::x(), Vector3::z()).unwrap();
+        let pose = nalgebra::Isometry3::rotation(Vector3::new(0.3, -0.2, 0.5));
+        let mut d = [RowDerivatives::zero()];
+        c.evaluate_derivatives(0.0, &pose, &Vector6::zeros(), &mut d)
+            .unwrap();
+        let block = d[0].gradient_jacobian.fixed_view::<3, 3>(3, 3).into_owned();
+        let a = pose.rotation * Vector3::x();
+        let skew = block - block.transpose();
+        assert!((skew - Vector3::z().cross(&a).cross_matrix()).amax() < 1e-15);
+        assert!(skew.amax() > 0.1);
     }
 
     #[test]

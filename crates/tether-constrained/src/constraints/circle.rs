@@ -7,13 +7,16 @@
 //! Φ₂ = x² + y² − a²,   c₂ = [R_a (2x, 2y, 0); 0],    d₂ = 2 (ẋ² + ẏ²)
 //! ```
 //!
+//! The plane row has zero derivatives; the radial row those of the cylinder
+//! ([`crate::constraints::PointOnCylinder`]).
+//!
 //! # Errors
 //! At the centre the radial gradient vanishes: [`ConstrainedError::DegenerateGeometry`].
 
 use nalgebra::{Isometry3, Vector3};
 
-use crate::constraint::{ConstraintRow, HolonomicConstraint};
-use crate::constraints::cylinder::{axis_local, radial_row};
+use crate::constraint::{ConstraintRow, HolonomicConstraint, RowDerivatives};
+use crate::constraints::cylinder::{axis_local, radial_derivatives, radial_row};
 use crate::constraints::family::{Family, FrameMotion, Label};
 use crate::constraints::{check_radius, translational_row};
 use crate::ConstrainedError;
@@ -62,6 +65,16 @@ impl Family for PointOnCircle {
             &p,
             &v,
         )?;
+        Ok(())
+    }
+    fn row_derivatives(
+        &self,
+        at: FrameMotion<'_>,
+        out: &mut [RowDerivatives],
+    ) -> Result<(), ConstrainedError> {
+        let (_, v) = axis_local(&self.world_from_axis, at);
+        out[0] = RowDerivatives::zero();
+        out[1] = radial_derivatives(&self.world_from_axis, &v);
         Ok(())
     }
 }

@@ -8,15 +8,18 @@
 //! Φ = x² + y² − a²,   c = [R_a (2x, 2y, 0); 0],   d = 2 (ẋ² + ẏ²)
 //! ```
 //!
+//! Derivatives, with `P = diag(1, 1, 0)`: `∂c/∂p = 2 R_a P R_aᵀ` (the only non-zero block),
+//! `∂d/∂V = R_a (4ẋ, 4ẏ, 0)`, `∂d/∂X = 0`.
+//!
 //! # Errors
 //! On the axis (`x² + y²` below [`AXIS_TOLERANCE`]·a²) the gradient vanishes:
 //! [`ConstrainedError::DegenerateGeometry`].
 
-use nalgebra::{Isometry3, Vector3};
+use nalgebra::{Isometry3, Matrix3, Vector3};
 
-use crate::constraint::ConstraintRow;
+use crate::constraint::{ConstraintRow, RowDerivatives};
 use crate::constraints::family::{Family, FrameMotion, Label};
-use crate::constraints::{check_radius, translational_row};
+use crate::constraints::{check_radius, translational_derivatives, translational_row};
 use crate::ConstrainedError;
 
 /// Relative squared distance from the axis, `(x² + y²)/a²`, below which the gradient of a
@@ -94,6 +97,17 @@ pub(crate) fn radial_row(
     ))
 }
 
+/// The derivatives of [`radial_row`] (module documentation).
+pub(crate) fn radial_derivatives(
+    world_from_axis: &Isometry3<f64>,
+    local_velocity: &Vector3<f64>,
+) -> RowDerivatives {
+    let r = world_from_axis.rotation.to_rotation_matrix().into_inner();
+    let p = Matrix3::from_diagonal(&Vector3::new(2.0, 2.0, 0.0));
+    let dv = r * Vector3::new(4.0 * local_velocity.x, 4.0 * local_velocity.y, 0.0);
+    translational_derivatives(&(r * p * r.transpose()), &Vector3::zeros(), &dv)
+}
+
 impl Family for PointOnCylinder {
     const ROWS: &'static [&'static str] = &[""];
     fn label(&self) -> &Label {
@@ -102,6 +116,15 @@ impl Family for PointOnCylinder {
     fn rows(&self, at: FrameMotion<'_>, out: &mut [ConstraintRow]) -> Result<(), ConstrainedError> {
         let (p, v) = axis_local(&self.world_from_axis, at);
         out[0] = radial_row(&self.label.name, &self.world_from_axis, self.radius, &p, &v)?;
+        Ok(())
+    }
+    fn row_derivatives(
+        &self,
+        at: FrameMotion<'_>,
+        out: &mut [RowDerivatives],
+    ) -> Result<(), ConstrainedError> {
+        let (_, v) = axis_local(&self.world_from_axis, at);
+        out[0] = radial_derivatives(&self.world_from_axis, &v);
         Ok(())
     }
 }

@@ -3,12 +3,15 @@
 //! frame's placement and twist alone, with the row data of [`crate::constraint`]), so that a
 //! family file holds only its geometry ([`Family::rows`]).
 //!
+//! Families also give the first derivatives of their rows ([`Family::row_derivatives`]), so
+//! every constraint of this folder has [`HolonomicConstraint::has_derivatives`].
+//!
 //! Row names: a one-row family names its row after the constraint; a family of several rows
 //! names row `i` `name[suffix_i]` ([`Family::ROWS`]).
 
 use nalgebra::{Isometry3, Vector3, Vector6};
 
-use crate::constraint::{ConstraintRow, HolonomicConstraint};
+use crate::constraint::{ConstraintRow, HolonomicConstraint, RowDerivatives};
 use crate::ConstrainedError;
 
 /// The constraint's name (used in errors) and the model frame it acts on.
@@ -65,6 +68,17 @@ pub trait Family: std::fmt::Debug + Send + Sync {
     /// # Errors
     /// [`ConstrainedError::DegenerateGeometry`] where the gradient is undefined.
     fn rows(&self, at: FrameMotion<'_>, out: &mut [ConstraintRow]) -> Result<(), ConstrainedError>;
+
+    /// Writes the derivatives of every row (one entry per [`Self::ROWS`]) for the frame at `at`
+    /// (see [`RowDerivatives`]; `Φ_t = 0`, so the time-derivative gradient stays zero).
+    ///
+    /// # Errors
+    /// As [`Self::rows`].
+    fn row_derivatives(
+        &self,
+        at: FrameMotion<'_>,
+        out: &mut [RowDerivatives],
+    ) -> Result<(), ConstrainedError>;
 }
 
 impl<F: Family> HolonomicConstraint for F {
@@ -95,5 +109,23 @@ impl<F: Family> HolonomicConstraint for F {
             twist,
         };
         self.rows(at, rows)
+    }
+
+    fn has_derivatives(&self) -> bool {
+        true
+    }
+
+    fn evaluate_derivatives(
+        &self,
+        _t: f64,
+        world_from_frame: &Isometry3<f64>,
+        twist: &Vector6<f64>,
+        rows: &mut [RowDerivatives],
+    ) -> Result<(), ConstrainedError> {
+        let at = FrameMotion {
+            pose: world_from_frame,
+            twist,
+        };
+        self.row_derivatives(at, rows)
     }
 }

@@ -11,6 +11,11 @@
 //! d = −c (θ_xx ẋ² + 2 θ_xy ẋẏ + θ_yy ẏ²)
 //! ```
 //!
+//! Derivatives (in the axis frame, rotated to the world by `R_a`; nothing depends on the
+//! orientation or on Ω): `∂c_lin/∂(x, y) = −c ∇²θ`, `∂d/∂(ẋ, ẏ) = −2c ∇²θ (ẋ, ẏ)` and, with
+//! the third derivatives `θ_xxx = −θ_xyy = 2y (y² − 3x²)/ρ⁶`, `θ_xxy = −θ_yyy = 2x (x² − 3y²)/ρ⁶`,
+//! `∂d/∂x = −c (θ_xxx ẋ² + 2 θ_xxy ẋẏ + θ_xyy ẏ²)`, `∂d/∂y = −c (θ_xxy ẋ² + 2 θ_xyy ẋẏ + θ_yyy ẏ²)`.
+//!
 //! The turn number `k` is chosen per evaluation as the one nearest to the point
 //! (`k = round((z/c − θ)/2π)`), so Φ is smooth for `|Φ| < π|c|` — half a turn of the groove —
 //! and the atan2 branch cut at θ = ±π causes no jump. Farther off the groove the nearest turn
@@ -22,12 +27,12 @@
 
 use std::f64::consts::PI;
 
-use nalgebra::{Isometry3, Vector3};
+use nalgebra::{Isometry3, Matrix3, Vector3};
 
-use crate::constraint::ConstraintRow;
+use crate::constraint::{ConstraintRow, RowDerivatives};
 use crate::constraints::cylinder::{axis_local, AXIS_TOLERANCE};
 use crate::constraints::family::{Family, FrameMotion, Label};
-use crate::constraints::{invalid, translational_row};
+use crate::constraints::{invalid, translational_derivatives, translational_row};
 use crate::ConstrainedError;
 
 /// `z = c (atan2(y, x) + 2πk)` in the axis frame, nearest turn `k`.
@@ -73,30 +78,96 @@ impl HelixGroove {
     }
 }
 
-impl Family for HelixGroove {
-    const ROWS: &'static [&'static str] = &[""];
-    fn rows(&self, at: FrameMotion<'_>, out: &mut [ConstraintRow]) -> Result<(), ConstrainedError> {
+impl HelixGroove {
+    /// The point and velocity in the axis frame and `ρ² = x² + y²`.
+    ///
+    /// # Errors
+    /// [`ConstrainedError::DegenerateGeometry`] on the axis.
+    fn local(
+        &self,
+        at: FrameMotion<'_>,
+    ) -> Result<(Vector3<f64>, Vector3<f64>, f64), ConstrainedError> {
         let (p, v) = axis_local(&self.world_from_axis, at);
-        let c = self.pitch;
-        let (x, y) = (p.x, p.y);
-        let rho2 = x * x + y * y;
-        if rho2 <= AXIS_TOLERANCE * c * c {
+        let rho2 = p.x * p.x + p.y * p.y;
+        if rho2 <= AXIS_TOLERANCE * self.pitch * self.pitch {
             return Err(ConstrainedError::DegenerateGeometry {
                 row: self.label.name.clone(),
                 reason: format!("point on the helix axis (distance² {rho2:e}): angle undefined"),
             });
         }
+        Ok((p, v, rho2))
+    }
+}
+
+/// The Hessian entries `(θ_xx, θ_yy, θ_xy)` of `θ = atan2(y, x)`.
+fn angle_hessian(x: f64, y: f64, rho2: f64) -> (f64, f64, f64) {
+    let rho4 = rho2 * rho2;
+    (
+        2.0 * x * y / rho4,
+        -2.0 * x * y / rho4,
+        (y * y - x * x) / rho4,
+    )
+}
+
+impl Family for HelixGroove {
+    const ROWS: &'static [&'static str] = &[""];
+    fn rows(&self, at: FrameMotion<'_>, out: &mut [ConstraintRow]) -> Result<(), ConstrainedError> {
+        let (p, v, rho2) = self.local(at)?;
+        let c = self.pitch;
+        let (x, y) = (p.x, p.y);
         let theta = y.atan2(x);
         let k = ((p.z / c - theta) / (2.0 * PI)).round();
         let grad = self.world_from_axis.rotation * Vector3::new(c * y / rho2, -c * x / rho2, 1.0);
-        let rho4 = rho2 * rho2;
-        let (txx, tyy, txy) = (
-            2.0 * x * y / rho4,
-            -2.0 * x * y / rho4,
-            (y * y - x * x) / rho4,
-        );
+        let (txx, tyy, txy) = angle_hessian(x, y, rho2);
         let quad = txx * v.x * v.x + 2.0 * txy * v.x * v.y + tyy * v.y * v.y;
         out[0] = translational_row(p.z - c * (theta + 2.0 * PI * k), &grad, -c * quad);
+        Ok(())
+    }
+    fn row_derivatives(
+        &self,
+        at: FrameMotion<'_>,
+        out: &mut [RowDerivatives],
+    ) -> Result<(), ConstrainedError> {
+        let (p, v, rho2) = self.local(at)?;
+        let c = self.pitch;
+        let (x, y) = (p.x, p.y);
+        let (txx, tyy, txy) = angle_hessian(x, y, rho2);
+        let rho6 = rho2 * rho2 * rho2;
+        // θ_xxx = −θ_xyy = A, θ_xxy = −θ_yyy = B (θ is harmonic).
+        let a3 = 2.0 * y * (y * y - 3.0 * x * x) / rho6;
+        let b3 = 2.0 * x * (x * x - 3.0 * y * y) / rho6;
+        let (vx, vy) = (v.x, v.y);
+        let r = self
+            .world_from_axis
+            .rotation
+            .to_rotation_matrix()
+            .into_inner();
+        let local_dp = Matrix3::new(
+            -c * txx,
+            -c * txy,
+            0.0,
+            -c * txy,
+            -c * tyy,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+        );
+        let drift_dp = Vector3::new(
+            -c * (a3 * vx * vx + 2.0 * b3 * vx * vy - a3 * vy * vy),
+            -c * (b3 * vx * vx - 2.0 * a3 * vx * vy - b3 * vy * vy),
+            0.0,
+        );
+        let drift_dv = Vector3::new(
+            -2.0 * c * (txx * vx + txy * vy),
+            -2.0 * c * (txy * vx + tyy * vy),
+            0.0,
+        );
+        out[0] = translational_derivatives(
+            &(r * local_dp * r.transpose()),
+            &(r * drift_dp),
+            &(r * drift_dv),
+        );
         Ok(())
     }
     fn label(&self) -> &Label {

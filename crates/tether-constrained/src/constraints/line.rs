@@ -5,10 +5,12 @@
 //! ```text
 //! Φ_k = n_kᵀ (p − p0),   c_k = [n_k; 0],   d_k = 0      (k = 1, 2)
 //! ```
+//!
+//! Constant gradients and no drift: every [`crate::RowDerivatives`] entry is zero.
 
 use nalgebra::Vector3;
 
-use crate::constraint::{finite_point, unit_direction, ConstraintRow};
+use crate::constraint::{finite_point, unit_direction, ConstraintRow, RowDerivatives};
 use crate::constraints::family::{Family, FrameMotion, Label};
 use crate::constraints::plane_row;
 use crate::ConstrainedError;
@@ -63,6 +65,14 @@ impl Family for PointOnLine {
         for (row, n) in out.iter_mut().zip(&self.normals) {
             *row = plane_row(n, &self.point, &p);
         }
+        Ok(())
+    }
+    fn row_derivatives(
+        &self,
+        _at: FrameMotion<'_>,
+        out: &mut [RowDerivatives],
+    ) -> Result<(), ConstrainedError> {
+        out.fill(RowDerivatives::zero());
         Ok(())
     }
 }

@@ -18,9 +18,9 @@ pub use line::PointOnLine;
 pub use plane::PointOnPlane;
 pub use tasks::{helix_machining, peg_in_hole};
 
-use nalgebra::{Vector3, Vector6};
+use nalgebra::{Matrix3, Vector3, Vector6};
 
-use crate::constraint::ConstraintRow;
+use crate::constraint::{ConstraintRow, RowDerivatives};
 use crate::ConstrainedError;
 
 /// The row of a scleronomic constraint on the frame origin only: gradient `c = [g; 0]` (the
@@ -32,6 +32,27 @@ pub(crate) fn translational_row(residual: f64, g: &Vector3<f64>, drift: f64) -> 
         time_derivative: 0.0,
         drift,
     }
+}
+
+/// The derivatives of a row on the frame origin only ([`translational_row`]): `∂c/∂X` with the
+/// single non-zero block `∂g/∂p = gradient_dp`, drift gradients `∂d/∂p = drift_dp` and
+/// `∂d/∂V = drift_dv` (nothing depends on the orientation or on `Ω`).
+pub(crate) fn translational_derivatives(
+    gradient_dp: &Matrix3<f64>,
+    drift_dp: &Vector3<f64>,
+    drift_dv: &Vector3<f64>,
+) -> RowDerivatives {
+    let mut d = RowDerivatives::zero();
+    d.gradient_jacobian
+        .fixed_view_mut::<3, 3>(0, 0)
+        .copy_from(gradient_dp);
+    d.drift_pose_gradient
+        .fixed_rows_mut::<3>(0)
+        .copy_from(drift_dp);
+    d.drift_twist_gradient
+        .fixed_rows_mut::<3>(0)
+        .copy_from(drift_dv);
+    d
 }
 
 /// `Φ = nᵀ (p − p0)`, `c = [n; 0]`, `d = 0`: the origin `p` on the fixed plane through `p0`
@@ -86,16 +107,19 @@ pub(crate) fn row_at_rest(
 
 /// Test helper: the rows of `c` match finite differences along the generic motion of
 /// [`crate::constraint::testing`] through `(0.4, 0.1, −0.2)` at each time in `times`
-/// (first-derivative error `< 1e-8`, second `< 1e-6`).
+/// (first-derivative error `< 1e-8`, second `< 1e-6`), and so do its [`crate::RowDerivatives`]
+/// (`check_row_derivatives`, error `< 1e-7`).
 #[cfg(test)]
 pub(crate) fn assert_rows_match_finite_differences(
     c: &dyn crate::constraint::HolonomicConstraint,
     times: &[f64],
 ) {
-    use crate::constraint::testing::{check_rows, generic_motion};
+    use crate::constraint::testing::{check_row_derivatives, check_rows, generic_motion};
     let m = generic_motion(Vector3::new(0.4, 0.1, -0.2));
     for &t in times {
         let (e1, e2) = check_rows(c, &m, t);
         assert!(e1 < 1e-8 && e2 < 1e-6, "t = {t}: {e1} {e2}");
+        let ed = check_row_derivatives(c, &m, t);
+        assert!(ed < 1e-7, "t = {t}: derivatives {ed}");
     }
 }

@@ -5,11 +5,12 @@
 //! ```text
 //! Φ = nᵀ (p − p0),   c = [n; 0],   d = 0
 //! ```
-//! (a fixed plane has no velocity-quadratic term: `Φ̈ = nᵀ p̈`).
+//! (a fixed plane has no velocity-quadratic term: `Φ̈ = nᵀ p̈`). The gradient is constant and
+//! there is no drift, so every [`crate::RowDerivatives`] entry is zero.
 
 use nalgebra::Vector3;
 
-use crate::constraint::{finite_point, unit_direction, ConstraintRow};
+use crate::constraint::{finite_point, unit_direction, ConstraintRow, RowDerivatives};
 use crate::constraints::family::{Family, FrameMotion, Label};
 use crate::constraints::plane_row;
 use crate::ConstrainedError;
@@ -50,6 +51,14 @@ impl Family for PointOnPlane {
     }
     fn rows(&self, at: FrameMotion<'_>, out: &mut [ConstraintRow]) -> Result<(), ConstrainedError> {
         out[0] = plane_row(&self.normal, &self.point, &at.origin());
+        Ok(())
+    }
+    fn row_derivatives(
+        &self,
+        _at: FrameMotion<'_>,
+        out: &mut [RowDerivatives],
+    ) -> Result<(), ConstrainedError> {
+        out[0] = RowDerivatives::zero();
         Ok(())
     }
 }

@@ -90,7 +90,7 @@ pub fn helix_machining(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::constraints::row_at_rest;
+    use crate::constraints::{assert_rows_match_finite_differences, row_at_rest};
     use nalgebra::{Matrix3, Rotation3, Translation3, UnitQuaternion};
 
     #[test]
@@ -125,6 +125,20 @@ mod tests {
             let m = row.gradient.fixed_rows::<3>(3).into_owned();
             assert!(f.x.abs() < 1e-15 && m.x.abs() < 1e-15);
             assert!(row.gradient.norm() > 0.99);
+        }
+    }
+
+    #[test]
+    fn task_sets_rows_and_derivatives_match_finite_differences() {
+        let hole = Isometry3::from_parts(
+            Translation3::new(0.6, -0.15, 0.46),
+            UnitQuaternion::from_euler_angles(0.1, 0.2, 0.3),
+        );
+        let mut cs = peg_in_hole("tool", &hole, Vector3::x(), Vector3::y()).unwrap();
+        cs.extend(helix_machining("tool", 0.4, 0.03, Vector3::x()).unwrap());
+        for c in &cs {
+            assert!(c.has_derivatives(), "{}", c.row_name(0));
+            assert_rows_match_finite_differences(c.as_ref(), &[-0.25, 0.0, 0.3]);
         }
     }
 
