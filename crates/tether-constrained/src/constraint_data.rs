@@ -1,14 +1,17 @@
 //! The buffers of one evaluation of a [`ConstraintStack`] (Tahboub et al. 1991, eqs. (9)–(11)): per distinct
 //! frame f the placement, `J_f`, `J̇_f q̇` and the twist; per row the evaluated
-//! [`ConstraintRow`]; and the stacked `Φ`, `Φ_t`, `G = Φ_q` and `γ` (`G q̈ = γ`).
+//! [`ConstraintRow`]; and the stacked `Φ`, `Φ_t`, `G = Φ_q` and `γ` (`G q̈ = γ`); and the
+//! buffers and results of the stack derivatives (`∂γ/∂q`, `∂γ/∂q̇`, `∂Φ_t/∂q`, `∂(G w)/∂q`,
+//! `∂(Gᵀ μ)/∂q`; `crate::stack` derivative methods).
 //!
 //! [`ConstraintStack::evaluate`] fills a `ConstraintData` and returns it; everything here reads
 //! the state of that evaluation. Frame quantities are looked up by [`FrameSlot`]; a slot this
 //! data does not have (one of another stack) is a [`ConstrainedError::UnknownFrameSlot`].
 
 use nalgebra::{DMatrix, DVector, Isometry3, Vector6};
+use tether_rbd::FrameDerivatives;
 
-use crate::constraint::ConstraintRow;
+use crate::constraint::{ConstraintRow, RowDerivatives};
 use crate::stack::{ConstraintStack, FrameSlot};
 use crate::ConstrainedError;
 
@@ -33,6 +36,24 @@ pub(crate) struct Buffers {
     pub(crate) time_derivative: DVector<f64>,
     pub(crate) jacobian: DMatrix<f64>,
     pub(crate) gamma: DVector<f64>,
+    pub(crate) derivatives: DerivativeBuffers,
+}
+
+/// The buffers of the stack derivatives (`crate::stack` derivative methods).
+#[derive(Debug, Clone)]
+pub(crate) struct DerivativeBuffers {
+    /// Per frame slot: the frame kinematics derivatives of the last derivative evaluation.
+    pub(crate) frames: Vec<FrameDerivatives>,
+    /// Per row: the derivatives of `c_i`, `d_i`, `Φ_t,i` in the frame's pose and twist.
+    pub(crate) rows: Vec<RowDerivatives>,
+    /// `∂γ/∂q`, `∂γ/∂q̇`, `∂Φ_t/∂q`, `∂(G w)/∂q` (m × nv) and `∂(Gᵀ μ)/∂q` (nv × nv).
+    pub(crate) gamma_dq: DMatrix<f64>,
+    pub(crate) gamma_dv: DMatrix<f64>,
+    pub(crate) time_derivative_dq: DMatrix<f64>,
+    pub(crate) jacobian_product_dq: DMatrix<f64>,
+    pub(crate) jacobian_transpose_product_dq: DMatrix<f64>,
+    /// A zero velocity (nv), the state of `∂(Gᵀ μ)/∂q`.
+    pub(crate) zero_velocity: DVector<f64>,
 }
 
 impl ConstraintData {
@@ -53,6 +74,16 @@ impl ConstraintData {
                 time_derivative: DVector::zeros(m),
                 jacobian: DMatrix::zeros(m, nv),
                 gamma: DVector::zeros(m),
+                derivatives: DerivativeBuffers {
+                    frames: vec![stack.frame_derivatives_template().clone(); frames],
+                    rows: vec![RowDerivatives::zero(); m],
+                    gamma_dq: DMatrix::zeros(m, nv),
+                    gamma_dv: DMatrix::zeros(m, nv),
+                    time_derivative_dq: DMatrix::zeros(m, nv),
+                    jacobian_product_dq: DMatrix::zeros(m, nv),
+                    jacobian_transpose_product_dq: DMatrix::zeros(nv, nv),
+                    zero_velocity: DVector::zeros(nv),
+                },
             },
         }
     }
@@ -85,6 +116,27 @@ impl ConstraintData {
     /// γ (m), `G q̈ = γ`.
     pub fn gamma(&self) -> &DVector<f64> {
         &self.buffers.gamma
+    }
+    /// `∂γ/∂q` (m × nv) of the last [`ConstraintStack::evaluate_derivatives`].
+    pub fn gamma_dq(&self) -> &DMatrix<f64> {
+        &self.buffers.derivatives.gamma_dq
+    }
+    /// `∂γ/∂q̇` (m × nv) of the last [`ConstraintStack::evaluate_derivatives`].
+    pub fn gamma_dv(&self) -> &DMatrix<f64> {
+        &self.buffers.derivatives.gamma_dv
+    }
+    /// `∂Φ_t/∂q` (m × nv) of the last [`ConstraintStack::evaluate_derivatives`].
+    pub fn time_derivative_dq(&self) -> &DMatrix<f64> {
+        &self.buffers.derivatives.time_derivative_dq
+    }
+    /// `∂(G w)/∂q` (m × nv) of the last [`ConstraintStack::jacobian_product_derivative`].
+    pub fn jacobian_product_dq(&self) -> &DMatrix<f64> {
+        &self.buffers.derivatives.jacobian_product_dq
+    }
+    /// `∂(Gᵀ μ)/∂q` (nv × nv) of the last
+    /// [`ConstraintStack::jacobian_transpose_product_derivative`].
+    pub fn jacobian_transpose_product_dq(&self) -> &DMatrix<f64> {
+        &self.buffers.derivatives.jacobian_transpose_product_dq
     }
     /// The evaluated rows (residual, gradient c_i, drift).
     pub fn rows(&self) -> &[ConstraintRow] {

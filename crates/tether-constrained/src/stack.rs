@@ -23,14 +23,21 @@
 //! [`ConstraintStack::evaluate`] fills and returns. One stack serves any number of data values
 //! (threads) at once.
 //!
-//! Allocation: [`ConstraintStack::evaluate`] allocates nothing; the rank check allocates (it is
-//! meant for set-up and diagnosis).
+//! Derivatives (`stack/derivatives.rs`): [`ConstraintStack::evaluate_derivatives`] (`∂γ/∂q`,
+//! `∂γ/∂q̇`, `∂Φ_t/∂q`), [`ConstraintStack::jacobian_product_derivative`] (`∂(G w)/∂q`) and
+//! [`ConstraintStack::jacobian_transpose_product_derivative`] (`∂(Gᵀ μ)/∂q`), from
+//! `tether_rbd::frame_kinematics_derivatives` and the constraints' [`crate::RowDerivatives`].
+//!
+//! Allocation: [`ConstraintStack::evaluate`] and the derivative methods allocate nothing; the
+//! rank check allocates (it is meant for set-up and diagnosis).
 
 use nalgebra::DMatrix;
 use tether_rbd::{
     forward_kinematics, frame_classical_acceleration, frame_jacobian, frame_placement, Data,
-    FrameId, Model, ReferenceFrame,
+    FrameDerivatives, FrameId, Model, ReferenceFrame,
 };
+
+mod derivatives;
 
 use crate::constraint::HolonomicConstraint;
 use crate::constraint_data::ConstraintData;
@@ -62,6 +69,7 @@ pub struct ConstraintStack {
     frames: Vec<FrameId>,
     row_names: Vec<String>,
     row_frame: Vec<usize>,
+    frame_derivatives: FrameDerivatives,
 }
 
 impl ConstraintStack {
@@ -76,6 +84,7 @@ impl ConstraintStack {
             frames: Vec::new(),
             row_names: Vec::new(),
             row_frame: Vec::new(),
+            frame_derivatives: FrameDerivatives::new(model),
         }
     }
 
@@ -145,6 +154,12 @@ impl ConstraintStack {
     /// The distinct frames the constraints act on, in slot order.
     pub fn frames(&self) -> &[FrameId] {
         &self.frames
+    }
+
+    /// Zeroed frame-derivative buffers for the stack's model (cloned once per frame slot into
+    /// a [`ConstraintData`]).
+    pub(crate) fn frame_derivatives_template(&self) -> &FrameDerivatives {
+        &self.frame_derivatives
     }
 
     /// The frame slot of every row, in order.
@@ -362,7 +377,7 @@ pub(crate) fn check_len(
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::constraints::{
         helix_machining, peg_in_hole, AxisComponent, HelixGroove, PointOnCircle, PointOnCylinder,
@@ -372,7 +387,7 @@ mod tests {
     use nalgebra::{DVector, Isometry3, Translation3, UnitQuaternion, Vector3};
 
     /// Every family once, with parameters that put the PUMA's tool near (not on) each.
-    fn every_family() -> Vec<Box<dyn HolonomicConstraint>> {
+    pub(super) fn every_family() -> Vec<Box<dyn HolonomicConstraint>> {
         let axis = Isometry3::from_parts(
             Translation3::new(0.05, -0.02, 0.1),
             UnitQuaternion::from_euler_angles(0.2, -0.1, 0.4),

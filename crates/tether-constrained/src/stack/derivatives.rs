@@ -1,0 +1,435 @@
+//! First derivatives of the stack quantities in `q` and `q̇`: `∂γ/∂q`, `∂γ/∂q̇`, `∂Φ_t/∂q`,
+//! `∂(G w)/∂q` and `∂(Gᵀ μ)/∂q` (the derivative hooks of `tether_dae::MechanicalSystem`;
+//! docs/theory/constraint-derivatives.md).
+//!
+//! Row `i` on frame f has `G_i = c_iᵀ J`, `γ_i = −c_iᵀ b − d_i` with the bias `b = J̇q̇` and
+//! `c_i`, `d_i` functions of the frame's pose X and twist `V = J q̇`. Moving `q_j` moves X along
+//! the column `J_j` (`LocalWorldAligned`: `[ṗ; Ω]` per unit `q̇_j`), so with the row's
+//! [`crate::RowDerivatives`] `D_i = ∂c_i/∂X`, `∂d_i/∂X`, `∂d_i/∂V`, `∂Φ_t,i/∂X` and the frame
+//! derivatives of `tether_rbd::frame_kinematics_derivatives` (`T = ∂V/∂q`, `B_q = ∂b/∂q`,
+//! `B_v = ∂b/∂q̇`, all at q̈ = 0):
+//!
+//! ```text
+//! ∂γ_i/∂q  = −[(D_iᵀ b + ∂d_i/∂X)ᵀ J + c_iᵀ B_q + (∂d_i/∂V)ᵀ T]
+//! ∂γ_i/∂q̇  = −[c_iᵀ B_v + (∂d_i/∂V)ᵀ J]
+//! ∂Φ_t,i/∂q = (∂Φ_t,i/∂X)ᵀ J
+//! ∂(G w)_i/∂q = (D_iᵀ J w)ᵀ J + c_iᵀ T_w               (T_w = ∂(J w)/∂q: T at q̇ = w)
+//! ∂(Gᵀ μ)/∂q = Σ_f [∂(J_fᵀ W_f)/∂q |_{W_f fixed} + J_fᵀ (Σ_{i on f} μ_i D_i) J_f],  W_f = Σ_{i on f} μ_i c_i
+//! ```
+//!
+//! Allocation: none (every buffer is in the [`ConstraintData`]).
+
+use nalgebra::{DMatrix, Matrix6, Vector6};
+use tether_rbd::{frame_kinematics_derivatives, Data, Model};
+
+use super::{check_len, ConstraintStack};
+use crate::constraint_data::ConstraintData;
+use crate::ConstrainedError;
+
+/// Writes `xᵀ m` (m: 6 × nv) into (adds it to, if `add`) row `row` of `out`.
+fn write_row(out: &mut DMatrix<f64>, row: usize, x: &Vector6<f64>, m: &DMatrix<f64>, add: bool) {
+    for j in 0..m.ncols() {
+        let value = x.dot(&m.column(j));
+        if add {
+            out[(row, j)] += value;
+        } else {
+            out[(row, j)] = value;
+        }
+    }
+}
+
+impl ConstraintStack {
+    /// Whether every constraint of the stack provides its second-order geometry
+    /// ([`crate::HolonomicConstraint::has_derivatives`]), so that the derivative methods work.
+    pub fn has_derivatives(&self) -> bool {
+        self.constraints.iter().all(|c| c.has_derivatives())
+    }
+
+    /// [`Self::evaluate`] at `(t, q, v)`, then the frame derivatives at `(q, v, 0)` and the
+    /// rows' derivatives, into the buffers of `out`.
+    fn evaluate_second_order(
+        &self,
+        model: &Model,
+        data: &mut Data,
+        out: &mut ConstraintData,
+        (t, q, v): (f64, &[f64], &[f64]),
+    ) -> Result<(), ConstrainedError> {
+        if let Some(c) = self.constraints.iter().find(|c| !c.has_derivatives()) {
+            return Err(ConstrainedError::DerivativesNotProvided {
+                frame: c.frame_name().to_string(),
+            });
+        }
+        self.evaluate(model, data, out, t, q, v)?;
+        let b = out.buffers_mut();
+        for (slot, &frame) in self.frames.iter().enumerate() {
+            frame_kinematics_derivatives(
+                model,
+                &mut b.derivatives.frames[slot],
+                q,
+                v,
+                b.zero_acceleration.as_slice(),
+                frame,
+            )?;
+        }
+        let mut row0 = 0;
+        for (c, &slot) in self.constraints.iter().zip(&self.constraint_frame) {
+            let dim = c.dim();
+            c.evaluate_derivatives(
+                t,
+                &b.placements[slot],
+                &b.twists[slot],
+                &mut b.derivatives.rows[row0..row0 + dim],
+            )?;
+            row0 += dim;
+        }
+        Ok(())
+    }
+
+    /// Evaluates the stack at `(t, q, v)` ([`Self::evaluate`]) and `∂γ/∂q`, `∂γ/∂q̇` and
+    /// `∂Φ_t/∂q` (m × nv each, tangent space in q; [`ConstraintData::gamma_dq`],
+    /// [`ConstraintData::gamma_dv`], [`ConstraintData::time_derivative_dq`]).
+    ///
+    /// # Errors
+    /// [`ConstrainedError::DerivativesNotProvided`] if a constraint has no derivatives; the
+    /// errors of [`Self::evaluate`].
+    pub fn evaluate_derivatives<'d>(
+        &self,
+        model: &Model,
+        data: &mut Data,
+        out: &'d mut ConstraintData,
+        t: f64,
+        q: &[f64],
+        v: &[f64],
+    ) -> Result<&'d ConstraintData, ConstrainedError> {
+        self.evaluate_second_order(model, data, out, (t, q, v))?;
+        let b = out.buffers_mut();
+        let d = &mut b.derivatives;
+        for (i, (row, rd)) in b.rows.iter().zip(&d.rows).enumerate() {
+            let slot = self.row_frame[i];
+            let fd = &d.frames[slot];
+            let jac = fd.jacobian();
+            let x = -(rd.gradient_jacobian.transpose() * b.biases[slot] + rd.drift_pose_gradient);
+            write_row(&mut d.gamma_dq, i, &x, jac, false);
+            write_row(
+                &mut d.gamma_dq,
+                i,
+                &-row.gradient,
+                fd.acceleration_dq(),
+                true,
+            );
+            write_row(
+                &mut d.gamma_dq,
+                i,
+                &-rd.drift_twist_gradient,
+                fd.twist_dq(),
+                true,
+            );
+            write_row(
+                &mut d.gamma_dv,
+                i,
+                &-row.gradient,
+                fd.acceleration_dv(),
+                false,
+            );
+            write_row(&mut d.gamma_dv, i, &-rd.drift_twist_gradient, jac, true);
+            write_row(
+                &mut d.time_derivative_dq,
+                i,
+                &rd.time_derivative_gradient,
+                jac,
+                false,
+            );
+        }
+        Ok(out)
+    }
+
+    /// Evaluates the stack at `(t, q, w)` ([`Self::evaluate`], so the velocity-level results of
+    /// `out` are those of `q̇ = w`) and `∂(G(q) w)/∂q` (m × nv, tangent space;
+    /// [`ConstraintData::jacobian_product_dq`]).
+    ///
+    /// # Errors
+    /// As [`Self::evaluate_derivatives`].
+    pub fn jacobian_product_derivative<'d>(
+        &self,
+        model: &Model,
+        data: &mut Data,
+        out: &'d mut ConstraintData,
+        t: f64,
+        q: &[f64],
+        w: &[f64],
+    ) -> Result<&'d ConstraintData, ConstrainedError> {
+        self.evaluate_second_order(model, data, out, (t, q, w))?;
+        let b = out.buffers_mut();
+        let d = &mut b.derivatives;
+        for (i, (row, rd)) in b.rows.iter().zip(&d.rows).enumerate() {
+            let slot = self.row_frame[i];
+            let fd = &d.frames[slot];
+            let x = rd.gradient_jacobian.transpose() * b.twists[slot];
+            write_row(&mut d.jacobian_product_dq, i, &x, fd.jacobian(), false);
+            write_row(
+                &mut d.jacobian_product_dq,
+                i,
+                &row.gradient,
+                fd.twist_dq(),
+                true,
+            );
+        }
+        Ok(out)
+    }
+
+    /// Evaluates the stack at `(t, q, 0)` ([`Self::evaluate`]) and `∂(G(q)ᵀ μ)/∂q` (nv × nv,
+    /// tangent space; [`ConstraintData::jacobian_transpose_product_dq`]), `μ` of length m.
+    ///
+    /// # Errors
+    /// [`ConstrainedError::DimensionMismatch`] for a `mu` of the wrong length; as
+    /// [`Self::evaluate_derivatives`].
+    pub fn jacobian_transpose_product_derivative<'d>(
+        &self,
+        model: &Model,
+        data: &mut Data,
+        out: &'d mut ConstraintData,
+        t: f64,
+        q: &[f64],
+        mu: &[f64],
+    ) -> Result<&'d ConstraintData, ConstrainedError> {
+        check_len("mu", self.dim(), mu.len())?;
+        if mu.iter().any(|x| !x.is_finite()) {
+            return Err(ConstrainedError::NonFinite { what: "mu" });
+        }
+        // The zero velocity is the data's own zero vector, taken out while the data is written
+        // (a zero-length vector in between: no allocation).
+        let zero = std::mem::take(&mut out.buffers_mut().derivatives.zero_velocity);
+        let result = self.evaluate_second_order(model, data, out, (t, q, zero.as_slice()));
+        out.buffers_mut().derivatives.zero_velocity = zero;
+        result?;
+        let b = out.buffers_mut();
+        let d = &mut b.derivatives;
+        let nv = self.nv;
+        d.jacobian_transpose_product_dq.fill(0.0);
+        for (slot, fd) in d.frames.iter().enumerate() {
+            let mut wrench = Vector6::zeros();
+            let mut weighted = Matrix6::zeros();
+            for (i, (row, rd)) in b.rows.iter().zip(&d.rows).enumerate() {
+                if self.row_frame[i] == slot {
+                    wrench += row.gradient * mu[i];
+                    weighted += rd.gradient_jacobian * mu[i];
+                }
+            }
+            fd.add_jacobian_transpose_derivative(
+                model,
+                &wrench,
+                &mut d.jacobian_transpose_product_dq,
+            )?;
+            let jac = fd.jacobian();
+            for j in 0..nv {
+                let dj = weighted * jac.column(j);
+                for k in 0..nv {
+                    d.jacobian_transpose_product_dq[(k, j)] += jac.column(k).dot(&dj);
+                }
+            }
+        }
+        Ok(out)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::constraints::helix_machining;
+    use crate::test_models::{generic_state, peg_stack, puma};
+    use nalgebra::DVector;
+
+    /// Step and relative tolerance of the central differences (relative to
+    /// `max(1, max |analytic|, max |f|)`).
+    const FD_STEP: f64 = 1e-6;
+    const FD_TOL: f64 = 1e-8;
+
+    fn machining(model: &Model) -> ConstraintStack {
+        let mut stack = ConstraintStack::new(model);
+        stack
+            .extend(
+                model,
+                helix_machining("tool", 0.4, 0.03, nalgebra::Vector3::x()).unwrap(),
+            )
+            .unwrap();
+        stack
+    }
+
+    fn fd_dev(analytic: &DMatrix<f64>, differences: &DMatrix<f64>, f: &DVector<f64>) -> f64 {
+        let scale = analytic.amax().max(f.amax()).max(1.0);
+        (analytic - differences).amax() / scale
+    }
+
+    /// Central differences of `f` (rows) in each coordinate of `x`.
+    fn differences(x: &[f64], mut f: impl FnMut(&[f64]) -> DVector<f64>) -> DMatrix<f64> {
+        let f0 = f(x);
+        let mut out = DMatrix::zeros(f0.len(), x.len());
+        for k in 0..x.len() {
+            let (mut xp, mut xm) = (x.to_vec(), x.to_vec());
+            xp[k] += FD_STEP;
+            xm[k] -= FD_STEP;
+            out.set_column(k, &((f(&xp) - f(&xm)) / (2.0 * FD_STEP)));
+        }
+        out
+    }
+
+    /// Every derivative of `stack` at `(q, v)` against central differences of
+    /// [`ConstraintStack::evaluate`] (PUMA: nq = nv, so `q ⊕ δ = q + δ`); returns the largest
+    /// relative deviation and the asymmetry of `∂(Gᵀ μ)/∂q`.
+    fn deviations(
+        stack: &ConstraintStack,
+        q: &[f64],
+        v: &[f64],
+        w: &[f64],
+        mu: &[f64],
+    ) -> (f64, f64) {
+        let model = puma();
+        let mut data = Data::new(&model);
+        let mut out = stack.data();
+        let t = 0.2;
+        let mut eval = |q: &[f64], v: &[f64]| {
+            let c = stack
+                .evaluate(&model, &mut data, &mut out, t, q, v)
+                .unwrap();
+            (
+                c.gamma().clone(),
+                c.time_derivative().clone(),
+                c.jacobian().clone(),
+            )
+        };
+        let (gamma0, _, g0) = eval(q, v);
+        let (w, mu) = (
+            DVector::from_column_slice(w),
+            DVector::from_column_slice(mu),
+        );
+        let fd_gq = differences(q, |q| eval(q, v).0);
+        let fd_gv = differences(v, |v| eval(q, v).0);
+        let fd_tq = differences(q, |q| eval(q, v).1);
+        let fd_gw = differences(q, |q| eval(q, v).2 * &w);
+        let fd_gtmu = differences(q, |q| eval(q, v).2.transpose() * &mu);
+
+        let mut data = Data::new(&model);
+        let mut out = stack.data();
+        let c = stack
+            .evaluate_derivatives(&model, &mut data, &mut out, t, q, v)
+            .unwrap();
+        let (gq, gv, tq) = (
+            c.gamma_dq().clone(),
+            c.gamma_dv().clone(),
+            c.time_derivative_dq().clone(),
+        );
+        let gw = stack
+            .jacobian_product_derivative(&model, &mut data, &mut out, t, q, w.as_slice())
+            .unwrap()
+            .jacobian_product_dq()
+            .clone();
+        let gtmu = stack
+            .jacobian_transpose_product_derivative(&model, &mut data, &mut out, t, q, mu.as_slice())
+            .unwrap()
+            .jacobian_transpose_product_dq()
+            .clone();
+        let dev = [
+            fd_dev(&gq, &fd_gq, &gamma0),
+            fd_dev(&gv, &fd_gv, &gamma0),
+            fd_dev(&tq, &fd_tq, &gamma0),
+            fd_dev(&gw, &fd_gw, &(&g0 * &w)),
+            fd_dev(&gtmu, &fd_gtmu, &(g0.transpose() * &mu)),
+        ];
+        println!("deviations {dev:?}");
+        let asymmetry = (&gtmu - gtmu.transpose()).amax() / gtmu.amax().max(1.0);
+        (dev.iter().copied().fold(0.0, f64::max), asymmetry)
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(16))]
+        #[test]
+        fn stack_derivatives_match_finite_differences_at_random_states(
+            dq in proptest::array::uniform6(-0.3f64..0.3),
+            v in proptest::array::uniform6(-1.0f64..1.0),
+            w in proptest::array::uniform6(-1.0f64..1.0),
+            mu in proptest::array::uniform4(-2.0f64..2.0),
+        ) {
+            let model = puma();
+            let (q0, peg) = peg_stack(&model);
+            let q: Vec<f64> = (0..6).map(|i| q0[i] + dq[i]).collect();
+            let (dev, asym) = deviations(&peg, &q, &v, &w, &mu);
+            proptest::prop_assert!(dev < FD_TOL, "peg: {:e}", dev);
+            proptest::prop_assert!(asym < 1e-12, "peg asymmetry: {:e}", asym);
+            let (g, _, _) = generic_state();
+            let q: Vec<f64> = (0..6).map(|i| g[i] + dq[i]).collect();
+            let (dev, asym) = deviations(&machining(&model), &q, &v, &w, &mu[..3]);
+            proptest::prop_assert!(dev < FD_TOL, "machining: {:e}", dev);
+            proptest::prop_assert!(asym < 1e-12, "machining asymmetry: {:e}", asym);
+        }
+    }
+
+    #[test]
+    fn every_family_in_one_stack_matches_finite_differences() {
+        let model = puma();
+        let mut stack = ConstraintStack::new(&model);
+        stack
+            .extend(&model, super::super::tests::every_family())
+            .unwrap();
+        let (q, v, a) = generic_state();
+        let mu: Vec<f64> = (0..stack.dim()).map(|i| 0.3 * i as f64 - 1.0).collect();
+        let (dev, asym) = deviations(&stack, &q, &v, &a, &mu);
+        assert!(dev < FD_TOL, "{dev:e}");
+        assert!(asym < 1e-12, "{asym:e}");
+    }
+
+    /// A constraint without second-order geometry.
+    #[derive(Debug)]
+    struct Opaque;
+    impl crate::HolonomicConstraint for Opaque {
+        fn frame_name(&self) -> &str {
+            "tool"
+        }
+        fn dim(&self) -> usize {
+            1
+        }
+        fn row_name(&self, _row: usize) -> String {
+            "opaque".to_string()
+        }
+        fn evaluate(
+            &self,
+            _t: f64,
+            _pose: &nalgebra::Isometry3<f64>,
+            _twist: &Vector6<f64>,
+            rows: &mut [crate::ConstraintRow],
+        ) -> Result<(), ConstrainedError> {
+            rows[0] = crate::ConstraintRow::zero();
+            Ok(())
+        }
+    }
+
+    #[test]
+    fn missing_derivatives_and_bad_multipliers_are_typed_errors() {
+        let model = puma();
+        let (q, v, _) = generic_state();
+        let mut data = Data::new(&model);
+        let (_, peg) = peg_stack(&model);
+        let mut out = peg.data();
+        assert!(peg.has_derivatives());
+        let r = peg
+            .jacobian_transpose_product_derivative(&model, &mut data, &mut out, 0.0, &q, &[0.0; 3]);
+        assert!(matches!(r, Err(ConstrainedError::DimensionMismatch { .. })));
+        let r = peg.jacobian_transpose_product_derivative(
+            &model,
+            &mut data,
+            &mut out,
+            0.0,
+            &q,
+            &[0.0, f64::NAN, 0.0, 0.0],
+        );
+        assert!(matches!(r, Err(ConstrainedError::NonFinite { what: "mu" })));
+        let mut opaque = ConstraintStack::new(&model);
+        opaque.push(&model, Box::new(Opaque)).unwrap();
+        assert!(!opaque.has_derivatives());
+        let mut out = opaque.data();
+        let r = opaque.evaluate_derivatives(&model, &mut data, &mut out, 0.0, &q, &v);
+        assert!(matches!(
+            r,
+            Err(ConstrainedError::DerivativesNotProvided { .. })
+        ));
+    }
+}
