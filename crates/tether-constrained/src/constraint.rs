@@ -138,9 +138,14 @@ pub trait HolonomicConstraint: std::fmt::Debug + Send + Sync {
         _twist: &Vector6<f64>,
         _rows: &mut [RowDerivatives],
     ) -> Result<(), ConstrainedError> {
-        Err(ConstrainedError::DerivativesNotProvided {
-            frame: self.frame_name().to_string(),
-        })
+        Err(missing_derivatives(self.frame_name()))
+    }
+}
+
+/// [`ConstrainedError::DerivativesNotProvided`] for a constraint on frame `frame`.
+pub(crate) fn missing_derivatives(frame: &str) -> ConstrainedError {
+    ConstrainedError::DerivativesNotProvided {
+        what: format!("the constraint on frame `{frame}`"),
     }
 }
 

@@ -34,9 +34,11 @@ use tether_dae::{EvalError, EvalResult, MechanicalSystem};
 use tether_rbd::{crba, gravity_torques, nonlinear_effects, Data, FrameId, Model};
 
 use crate::stack::check_len;
+
+mod derivatives;
 use crate::{ConstrainedError, ConstraintData, ConstraintStack, TaskFrame};
 
-/// A joint-torque input `τ(t, q, v)`.
+/// A joint-torque input `τ(t, q, v)`, optionally with its derivatives `∂τ/∂q`, `∂τ/∂v`.
 pub trait TorqueInput {
     /// Writes `τ(t, q, v)` (nv) into `tau`.
     ///
@@ -49,6 +51,31 @@ pub trait TorqueInput {
         v: &[f64],
         tau: &mut [f64],
     ) -> Result<(), ConstrainedError>;
+
+    /// Whether [`Self::torque_jacobians`] is implemented (default `false`: a
+    /// [`DescriptorSystem`] under this input has no derivative hooks, so the integrators use
+    /// finite differences).
+    fn has_derivatives(&self) -> bool {
+        false
+    }
+
+    /// Writes `∂τ/∂q` into `dtau_dq` and `∂τ/∂v` into `dtau_dv` (nv × nv each, zeroed by the
+    /// caller, so an input writes its non-zero entries only).
+    ///
+    /// # Errors
+    /// [`ConstrainedError::DerivativesNotProvided`] (the default); whatever the input reports.
+    fn torque_jacobians(
+        &mut self,
+        _t: f64,
+        _q: &[f64],
+        _v: &[f64],
+        _dtau_dq: &mut DMatrix<f64>,
+        _dtau_dv: &mut DMatrix<f64>,
+    ) -> Result<(), ConstrainedError> {
+        Err(ConstrainedError::DerivativesNotProvided {
+            what: "the torque input".to_string(),
+        })
+    }
 }
 
 impl<F> TorqueInput for F
@@ -94,6 +121,22 @@ impl TorqueInput for HeldTorque {
         tau: &mut [f64],
     ) -> Result<(), ConstrainedError> {
         tau.copy_from_slice(self.tau.as_slice());
+        Ok(())
+    }
+
+    fn has_derivatives(&self) -> bool {
+        true
+    }
+
+    /// A held torque does not depend on `(q, v)`: both derivatives are zero.
+    fn torque_jacobians(
+        &mut self,
+        _t: f64,
+        _q: &[f64],
+        _v: &[f64],
+        _dtau_dq: &mut DMatrix<f64>,
+        _dtau_dv: &mut DMatrix<f64>,
+    ) -> Result<(), ConstrainedError> {
         Ok(())
     }
 }
@@ -144,6 +187,8 @@ pub struct DescriptorData {
     constraints: ConstraintData,
     tau: DVector<f64>,
     zero_v: DVector<f64>,
+    dtau_dq: DMatrix<f64>,
+    dtau_dv: DMatrix<f64>,
 }
 
 impl DescriptorData {
@@ -155,6 +200,8 @@ impl DescriptorData {
             constraints: descriptor.stack.data(),
             tau: DVector::zeros(nv),
             zero_v: DVector::zeros(nv),
+            dtau_dq: DMatrix::zeros(nv, nv),
+            dtau_dv: DMatrix::zeros(nv, nv),
         }
     }
 
@@ -573,14 +620,10 @@ impl<U: TorqueInput> MechanicalSystem for DescriptorSystem<U> {
         self.descriptor.stack.dim()
     }
 
-    fn mass_matrix(&mut self, _t: f64, q: &[f64], mut mass: MatMut<'_, f64>) -> EvalResult {
+    fn mass_matrix(&mut self, _t: f64, q: &[f64], mass: MatMut<'_, f64>) -> EvalResult {
         let m =
             crba(&self.descriptor.model, &mut self.data.rbd, q).map_err(|e| eval_err(e.into()))?;
-        for j in 0..m.ncols() {
-            for i in 0..m.nrows() {
-                mass[(i, j)] = m[(i, j)];
-            }
-        }
+        copy_into(m, mass);
         Ok(())
     }
 
@@ -610,13 +653,8 @@ impl<U: TorqueInput> MechanicalSystem for DescriptorSystem<U> {
         Ok(())
     }
 
-    fn constraint_jacobian(&mut self, t: f64, q: &[f64], mut g: MatMut<'_, f64>) -> EvalResult {
-        let jac = self.positions(t, q)?.jacobian();
-        for j in 0..jac.ncols() {
-            for i in 0..jac.nrows() {
-                g[(i, j)] = jac[(i, j)];
-            }
-        }
+    fn constraint_jacobian(&mut self, t: f64, q: &[f64], g: MatMut<'_, f64>) -> EvalResult {
+        copy_into(self.positions(t, q)?.jacobian(), g);
         Ok(())
     }
 
@@ -632,6 +670,105 @@ impl<U: TorqueInput> MechanicalSystem for DescriptorSystem<U> {
             .map_err(eval_err)?;
         gamma.copy_from_slice(c.gamma().as_slice());
         Ok(())
+    }
+
+    fn has_derivatives(&self) -> bool {
+        self.input.has_derivatives() && self.descriptor.stack.has_derivatives()
+    }
+
+    fn forces_jacobians(
+        &mut self,
+        t: f64,
+        q: &[f64],
+        v: &[f64],
+        df_dq: MatMut<'_, f64>,
+        df_dv: MatMut<'_, f64>,
+    ) -> EvalResult {
+        self.forces_derivatives(t, q, v, df_dq, df_dv)
+            .map_err(eval_err)
+    }
+
+    fn mass_matrix_product_derivative(
+        &mut self,
+        _t: f64,
+        q: &[f64],
+        w: &[f64],
+        out: MatMut<'_, f64>,
+    ) -> EvalResult {
+        self.mass_product_derivative(q, w, out).map_err(eval_err)
+    }
+
+    fn constraint_jacobian_product_derivative(
+        &mut self,
+        t: f64,
+        q: &[f64],
+        w: &[f64],
+        out: MatMut<'_, f64>,
+    ) -> EvalResult {
+        let (model, stack) = (&self.descriptor.model, &self.descriptor.stack);
+        let DescriptorData {
+            rbd, constraints, ..
+        } = &mut self.data;
+        let c = stack
+            .jacobian_product_derivative(model, rbd, constraints, t, q, w)
+            .map_err(eval_err)?;
+        copy_into(c.jacobian_product_dq(), out);
+        Ok(())
+    }
+
+    fn constraint_jacobian_transpose_product_derivative(
+        &mut self,
+        t: f64,
+        q: &[f64],
+        mu: &[f64],
+        out: MatMut<'_, f64>,
+    ) -> EvalResult {
+        let (model, stack) = (&self.descriptor.model, &self.descriptor.stack);
+        let DescriptorData {
+            rbd, constraints, ..
+        } = &mut self.data;
+        let c = stack
+            .jacobian_transpose_product_derivative(model, rbd, constraints, t, q, mu)
+            .map_err(eval_err)?;
+        copy_into(c.jacobian_transpose_product_dq(), out);
+        Ok(())
+    }
+
+    fn gamma_jacobians(
+        &mut self,
+        t: f64,
+        q: &[f64],
+        v: &[f64],
+        dgamma_dq: MatMut<'_, f64>,
+        dgamma_dv: MatMut<'_, f64>,
+    ) -> EvalResult {
+        let c = self.constraint_derivatives(t, q, Some(v))?;
+        copy_into(c.gamma_dq(), dgamma_dq);
+        copy_into(c.gamma_dv(), dgamma_dv);
+        Ok(())
+    }
+
+    fn constraint_time_derivative_jacobian(
+        &mut self,
+        t: f64,
+        q: &[f64],
+        out: MatMut<'_, f64>,
+    ) -> EvalResult {
+        copy_into(
+            self.constraint_derivatives(t, q, None)?
+                .time_derivative_dq(),
+            out,
+        );
+        Ok(())
+    }
+}
+
+/// Copies `src` into `dst` (same shape).
+fn copy_into(src: &DMatrix<f64>, mut dst: MatMut<'_, f64>) {
+    for j in 0..src.ncols() {
+        for i in 0..src.nrows() {
+            dst[(i, j)] = src[(i, j)];
+        }
     }
 }
 

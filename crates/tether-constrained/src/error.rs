@@ -111,12 +111,13 @@ pub enum ConstrainedError {
         /// Final residual norm.
         residual: f64,
     },
-    /// A constraint of the stack provides no second-order geometry
-    /// ([`crate::HolonomicConstraint::evaluate_derivatives`]).
-    #[error("a constraint on frame `{frame}` provides no derivatives")]
+    /// A part of the model provides no derivatives: a constraint without second-order geometry
+    /// ([`crate::HolonomicConstraint::evaluate_derivatives`]) or a torque input without
+    /// [`crate::TorqueInput::torque_jacobians`].
+    #[error("{what} provides no derivatives")]
     DerivativesNotProvided {
-        /// The frame of the constraint.
-        frame: String,
+        /// What lacks them (e.g. "the constraint on frame `tool`").
+        what: String,
     },
     /// A non-finite value in an input or intermediate result.
     #[error("`{what}` is not finite")]

@@ -1,6 +1,6 @@
 //! Evaluations of the constrained layer allocate nothing once their data exist: the stack
 //! evaluation into a `ConstraintData`, the `MechanicalSystem` callbacks of a
-//! `DescriptorSystem` and the right-hand side of a `ReducedSystem` (counting global allocator,
+//! `DescriptorSystem` (derivative hooks included) and the right-hand side of a `ReducedSystem` (counting global allocator,
 //! per thread).
 
 use tether_test_support::{allocations, CountingAllocator};
@@ -10,11 +10,11 @@ static GLOBAL: CountingAllocator = CountingAllocator;
 
 use std::sync::Arc;
 
-use nalgebra::Vector3;
+use nalgebra::{DVector, Vector3};
 use tether_constrained::constraints::{AxisComponent, PointOnPlane};
 use tether_constrained::{
-    ConstrainedError, ConstraintStack, DescriptorModel, DescriptorOptions, ReducedOptions,
-    ReducedTaskModel, TaskFrame,
+    ConstrainedError, ConstraintStack, DescriptorModel, DescriptorOptions, HeldTorque,
+    ReducedOptions, ReducedTaskModel, TaskFrame,
 };
 use tether_dae::{MechanicalSystem, OdeSystem};
 use tether_rbd::{Data, Model};
@@ -52,6 +52,9 @@ fn evaluations_allocate_nothing() {
     )
     .unwrap();
     let mut system = descriptor.system(zero);
+    let mut held = descriptor.system(HeldTorque::new(DVector::zeros(6)));
+    let mut blocks = [(); 4].map(|_| faer::Mat::<f64>::zeros(6, 6));
+    let (mut gq, mut gv) = (faer::Mat::<f64>::zeros(2, 6), faer::Mat::<f64>::zeros(2, 6));
     let reduced = ReducedTaskModel::new(
         Arc::clone(&model),
         "tool",
@@ -75,6 +78,19 @@ fn evaluations_allocate_nothing() {
         system.constraint_jacobian(0.1, &q, g.as_mut()).unwrap();
         system.gamma(0.1, &q, &v, &mut gamma).unwrap();
         ode.rhs(0.1, &y, &mut dy).unwrap();
+        let [b0, b1, b2, b3] = &mut blocks;
+        held.forces_jacobians(0.1, &q, &v, b0.as_mut(), b1.as_mut())
+            .unwrap();
+        held.mass_matrix_product_derivative(0.1, &q, &v, b2.as_mut())
+            .unwrap();
+        held.constraint_jacobian_transpose_product_derivative(0.1, &q, &phi, b3.as_mut())
+            .unwrap();
+        held.constraint_jacobian_product_derivative(0.1, &q, &v, gq.as_mut())
+            .unwrap();
+        held.gamma_jacobians(0.1, &q, &v, gq.as_mut(), gv.as_mut())
+            .unwrap();
+        held.constraint_time_derivative_jacobian(0.1, &q, gq.as_mut())
+            .unwrap();
         if count {
             assert_eq!(allocations() - before, 0, "an evaluation allocated");
         }

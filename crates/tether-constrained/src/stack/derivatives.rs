@@ -23,6 +23,7 @@ use nalgebra::{DMatrix, Matrix6, Vector6};
 use tether_rbd::{frame_kinematics_derivatives, Data, Model};
 
 use super::{check_len, ConstraintStack};
+use crate::constraint::missing_derivatives;
 use crate::constraint_data::ConstraintData;
 use crate::ConstrainedError;
 
@@ -55,9 +56,7 @@ impl ConstraintStack {
         (t, q, v): (f64, &[f64], &[f64]),
     ) -> Result<(), ConstrainedError> {
         if let Some(c) = self.constraints.iter().find(|c| !c.has_derivatives()) {
-            return Err(ConstrainedError::DerivativesNotProvided {
-                frame: c.frame_name().to_string(),
-            });
+            return Err(missing_derivatives(c.frame_name()));
         }
         self.evaluate(model, data, out, t, q, v)?;
         let b = out.buffers_mut();
