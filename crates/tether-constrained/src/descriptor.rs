@@ -768,6 +768,8 @@ impl<U: TorqueInput> MechanicalSystem for DescriptorSystem<U> {
         w: &[f64],
         out: MatMut<'_, f64>,
     ) -> EvalResult {
+        // A full evaluation at (t, q) into the data (see `positions_at`).
+        self.positions_at.valid = false;
         let (model, stack) = (&self.descriptor.model, &self.descriptor.stack);
         let DescriptorData {
             rbd, constraints, ..
@@ -776,6 +778,7 @@ impl<U: TorqueInput> MechanicalSystem for DescriptorSystem<U> {
             .jacobian_product_derivative(model, rbd, constraints, t, q, w)
             .map_err(eval_err)?;
         copy_into(c.jacobian_product_dq(), out);
+        self.positions_at.set(t, q);
         Ok(())
     }
 
@@ -786,6 +789,8 @@ impl<U: TorqueInput> MechanicalSystem for DescriptorSystem<U> {
         mu: &[f64],
         out: MatMut<'_, f64>,
     ) -> EvalResult {
+        // A full evaluation at (t, q) into the data (see `positions_at`).
+        self.positions_at.valid = false;
         let (model, stack) = (&self.descriptor.model, &self.descriptor.stack);
         let DescriptorData {
             rbd, constraints, ..
@@ -794,6 +799,7 @@ impl<U: TorqueInput> MechanicalSystem for DescriptorSystem<U> {
             .jacobian_transpose_product_derivative(model, rbd, constraints, t, q, mu)
             .map_err(eval_err)?;
         copy_into(c.jacobian_transpose_product_dq(), out);
+        self.positions_at.set(t, q);
         Ok(())
     }
 
@@ -905,6 +911,25 @@ mod tests {
         system.constraint_jacobian(0.0, &q2, g.as_mut()).unwrap();
         assert_eq!(as_dmatrix(&g), fresh(&q2));
         system.gamma(0.0, &q1, &v, &mut phi).unwrap();
+        system.constraint_jacobian(0.0, &q1, g.as_mut()).unwrap();
+        assert_eq!(as_dmatrix(&g), fresh(&q1));
+        // The derivative hooks evaluate the stack too.
+        let (mut a, mut b) = (faer::Mat::<f64>::zeros(4, 6), faer::Mat::<f64>::zeros(4, 6));
+        let mut nn = faer::Mat::<f64>::zeros(6, 6);
+        system.constraint_jacobian(0.0, &q1, g.as_mut()).unwrap();
+        system
+            .constraint_jacobian_product_derivative(0.0, &q2, &v, a.as_mut())
+            .unwrap();
+        system.constraint_jacobian(0.0, &q1, g.as_mut()).unwrap();
+        assert_eq!(as_dmatrix(&g), fresh(&q1));
+        system
+            .constraint_jacobian_transpose_product_derivative(0.0, &q2, &phi, nn.as_mut())
+            .unwrap();
+        system.constraint_jacobian(0.0, &q1, g.as_mut()).unwrap();
+        assert_eq!(as_dmatrix(&g), fresh(&q1));
+        system
+            .gamma_jacobians(0.0, &q2, &v, a.as_mut(), b.as_mut())
+            .unwrap();
         system.constraint_jacobian(0.0, &q1, g.as_mut()).unwrap();
         assert_eq!(as_dmatrix(&g), fresh(&q1));
         system.constraint_jacobian(0.5, &q1, g.as_mut()).unwrap();

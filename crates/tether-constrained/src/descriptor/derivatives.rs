@@ -87,6 +87,8 @@ impl<U: TorqueInput> DescriptorSystem<U> {
         q: &[f64],
         v: Option<&[f64]>,
     ) -> Result<&ConstraintData, EvalError> {
+        // A full evaluation at (t, q) into the data (see `positions_at`).
+        self.positions_at.valid = false;
         let (model, stack) = (&self.descriptor.model, &self.descriptor.stack);
         let DescriptorData {
             rbd,
@@ -97,7 +99,9 @@ impl<U: TorqueInput> DescriptorSystem<U> {
         let v = v.unwrap_or(zero_v.as_slice());
         stack
             .evaluate_derivatives(model, rbd, constraints, t, q, v)
-            .map_err(eval_err)
+            .map_err(eval_err)?;
+        self.positions_at.set(t, q);
+        Ok(&self.data.constraints)
     }
 }
 
