@@ -3,8 +3,9 @@
 //! that `docs/reproductions/` reports for them.
 //!
 //! - Tahboub et al. 1991, the 10 s peg-in-hole task at Table 3's tolerances: the work counts of
-//!   the descriptor model with ODASSL and of the reduced model with BDF are deterministic and
-//!   asserted exactly; the constraint residual of ODASSL at its accepted steps is at most
+//!   the descriptor model with ODASSL and GGL (analytic iteration matrices, and ODASSL with
+//!   finite-difference ones) and of the reduced model with BDF are deterministic and asserted
+//!   exactly; the constraint residual of ODASSL at its accepted steps is at most
 //!   1e-12 (its `constraint_tol`), at the 0.01 s outputs too (output projection).
 //! - Hassan, Wali & Abdalla, the 20 s run with the nominal controller model: the RMS motion and
 //!   force errors are those of the report to 1e-3 relative (they are sums over 2000 samples of a
@@ -57,12 +58,30 @@ fn tahboub1991_full_peg_in_hole_counts_at_table3_tolerances() {
     .expect("table3.json parses");
     let rows = json["rows"].as_array().expect("rows");
 
+    // Analytic iteration matrices (the descriptor model's derivative hooks): ODASSL at most
+    // 300 function calls, GGL at most 250; the finite-difference variants make the same steps
+    // with the difference columns on top.
     let odassl = peg_row(rows, "descriptor", "odassl");
     println!("odassl: {odassl}");
     assert!(odassl["error"].is_null(), "{}", odassl["error"]);
     assert_eq!(num(odassl, "steps"), 64.0);
-    assert_eq!(num(odassl, "f_evals"), 1075.0);
+    assert_eq!(num(odassl, "f_evals"), 115.0);
+    assert!(num(odassl, "f_evals") <= 300.0);
+    assert_eq!(num(odassl, "fd_evals"), 0.0);
     assert_eq!(num(odassl, "jac_evals"), 16.0);
+    let odassl_fd = peg_row(rows, "descriptor", "odassl_fd");
+    println!("odassl_fd: {odassl_fd}");
+    assert_eq!(num(odassl_fd, "steps"), 64.0);
+    assert_eq!(num(odassl_fd, "f_evals"), 1075.0);
+    assert_eq!(num(odassl_fd, "fd_evals"), 960.0);
+    let ggl = peg_row(rows, "descriptor", "ggl");
+    println!("ggl: {ggl}");
+    assert!(ggl["error"].is_null(), "{}", ggl["error"]);
+    assert_eq!(num(ggl, "steps"), 94.0);
+    assert_eq!(num(ggl, "f_evals"), 124.0);
+    assert!(num(ggl, "f_evals") <= 250.0);
+    assert_eq!(num(ggl, "jac_evals"), 5.0);
+    assert!(num(ggl, "max_constraint_residual_steps") <= 1e-7);
     assert!(num(odassl, "max_constraint_residual_steps") <= 1e-12);
     assert!(num(odassl, "max_constraint_residual") <= 1e-12);
     assert!(num(odassl, "max_velocity_residual") <= 1e-12);

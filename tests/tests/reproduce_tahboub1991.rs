@@ -12,7 +12,7 @@ use std::path::{Path, PathBuf};
 
 use xtask::reproduce_tahboub1991::{reproduce, Options};
 
-const ROW_KEYS: [&str; 17] = [
+const ROW_KEYS: [&str; 19] = [
     "task",
     "model",
     "method",
@@ -23,6 +23,8 @@ const ROW_KEYS: [&str; 17] = [
     "rejected_steps",
     "f_evals",
     "jac_evals",
+    "analytic_jacobian_evals",
+    "fd_evals",
     "factorizations",
     "max_constraint_residual",
     "max_err_vt",
@@ -95,9 +97,10 @@ fn tahboub1991_reduced_length_reproduction() {
     }
     assert!((num(&json, "insertion_depth_m") - 0.2).abs() < 1e-12);
 
-    // Rows: every task × method at Table 3's tolerances and at rtol 1e-5, none missing.
+    // Rows: every task × method at Table 3's tolerances and at rtol 1e-5, and the two
+    // finite-difference variants at Table 3's tolerances; none missing.
     let rows = json["rows"].as_array().expect("rows is an array");
-    assert_eq!(rows.len(), 2 * 6 * 2);
+    assert_eq!(rows.len(), 2 * (6 * 2 + 2));
     assert_eq!(rows.len(), outcome.table.rows.len());
     for r in rows {
         for key in ROW_KEYS {
@@ -117,15 +120,29 @@ fn tahboub1991_reduced_length_reproduction() {
             num(r, "max_err_q"),
             num(r, "max_err_fn")
         );
-        match r["method"].as_str().unwrap() {
+        let method = r["method"].as_str().unwrap();
+        // The descriptor model has derivative hooks: its matrices are analytic (no difference
+        // columns), unless the `_fd` variants hide the hooks.
+        match method {
+            "odassl" | "ggl" => assert!(
+                num(r, "fd_evals") == 0.0 && num(r, "analytic_jacobian_evals") > 0.0,
+                "{label}: {r}"
+            ),
+            "odassl_fd" | "ggl_fd" => assert!(
+                num(r, "fd_evals") > 0.0 && num(r, "analytic_jacobian_evals") == 0.0,
+                "{label}: {r}"
+            ),
+            _ => {}
+        }
+        match method {
             // ODASSL puts every accepted step on Φ = 0 (constraint_tol 1e-12), and its
             // projected outputs too (`OdasslOptions::project_output`).
-            "odassl" => assert!(
+            "odassl" | "odassl_fd" => assert!(
                 phi_steps <= 1e-12 && phi <= 1e-12 && num(r, "max_velocity_residual") <= 1e-12,
                 "{label}: steps {phi_steps:e}, samples {phi:e}"
             ),
             // GGL imposes Φ = 0 in every corrector: below the absolute tolerance on q.
-            "ggl" => assert!(phi_steps <= num(r, "atol"), "{label}: {phi_steps:e}"),
+            "ggl" | "ggl_fd" => assert!(phi_steps <= num(r, "atol"), "{label}: {phi_steps:e}"),
             // Baumgarte and the reduced model only damp / do not see the drift.
             _ if paper => assert!(phi <= 1e-6, "{label}: {phi:e}"),
             _ => assert!(phi <= 1e-4, "{label}: {phi:e}"),

@@ -18,7 +18,7 @@
 
 use std::sync::Arc;
 
-use nalgebra::{DVector, Isometry3, Vector6};
+use nalgebra::{DMatrix, DVector, Isometry3, Vector6};
 use tether_rbd::Model;
 
 use crate::descriptor::TorqueInput;
@@ -191,6 +191,22 @@ impl<M: TaskMotion> TorqueInput for DesiredTrajectory<M> {
             }
         };
         tau.copy_from_slice(out.as_slice());
+        Ok(())
+    }
+
+    fn has_derivatives(&self) -> bool {
+        true
+    }
+
+    /// Open loop: τ_d does not depend on `(q, v)`, both derivatives are zero.
+    fn torque_jacobians(
+        &mut self,
+        _t: f64,
+        _q: &[f64],
+        _v: &[f64],
+        _dtau_dq: &mut DMatrix<f64>,
+        _dtau_dv: &mut DMatrix<f64>,
+    ) -> Result<(), ConstrainedError> {
         Ok(())
     }
 }

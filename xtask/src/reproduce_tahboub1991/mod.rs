@@ -172,6 +172,8 @@ fn row(
         rejected_steps: st.rejected_steps,
         f_evals: st.f_evals,
         jac_evals: st.jac_evals,
+        analytic_jacobian_evals: st.analytic_jacobian_evals,
+        fd_evals: st.fd_evals,
         factorizations: st.factorizations,
         newton_iterations: st.newton_iterations,
         gauss_newton_iterations: st.gauss_newton_iterations,
@@ -211,7 +213,7 @@ pub fn reproduce(options: &Options) -> Result<Outcome, String> {
     let mut input_costs = Vec::new();
     let mut torque_pairs = Vec::new();
     let mut figures = Vec::new();
-    let per_task = Method::ALL.len() * (1 + options.sweep.len());
+    let per_task = Method::ALL.len() * (1 + options.sweep.len()) + Method::FINITE_DIFFERENCES.len();
     let total = per_task * TaskKind::ALL.len();
     let mut done = 0;
     for kind in TaskKind::ALL {
@@ -265,9 +267,16 @@ pub fn reproduce(options: &Options) -> Result<Outcome, String> {
         let y0: Vec<f64> = desired[0].q.iter().chain(&desired[0].qd).copied().collect();
         let mut series = Vec::new();
         let first_row = rows.len();
-        for method in Method::ALL {
+        let methods = Method::ALL.into_iter().chain(Method::FINITE_DIFFERENCES);
+        for method in methods {
             let paper = paper_tolerance(method);
-            let tols = std::iter::once((paper, true)).chain(options.sweep.iter().map(|&r| {
+            // The finite-difference variants run at Table 3's tolerances only.
+            let sweep = if Method::ALL.contains(&method) {
+                options.sweep.as_slice()
+            } else {
+                &[]
+            };
+            let tols = std::iter::once((paper, true)).chain(sweep.iter().map(|&r| {
                 (
                     Tolerance {
                         rtol: r,
@@ -319,7 +328,8 @@ pub fn reproduce(options: &Options) -> Result<Outcome, String> {
                         .map(|e| format!(" — FAILED: {e}"))
                         .unwrap_or_default()
                 );
-                if let (true, Some(s)) = (is_paper, samples) {
+                let in_figures = Method::ALL.contains(&method);
+                if let (true, true, Some(s)) = (is_paper, in_figures, samples) {
                     let name = format!(
                         "errors_{}_{}_{}.csv",
                         kind.name(),

@@ -249,6 +249,43 @@ pub fn report(options: &Options, table: &Table3, files: &[String]) -> String {
         5e-3,
         "s",
     );
+    // The targets of the analytic iteration matrices (derivative hooks of the descriptor model).
+    let ggl = find(table, peg, "ggl");
+    ratio_line(
+        &mut s,
+        "descriptor/ODASSL function calls, analytic matrices (≤ 300)",
+        ok(od).map(|r| r.f_evals as f64),
+        300.5,
+        "calls",
+    );
+    ratio_line(
+        &mut s,
+        "descriptor/ODASSL wall time, analytic matrices (≤ 5 ms)",
+        ok(od).and_then(|r| r.wall_s),
+        5e-3,
+        "s",
+    );
+    ratio_line(
+        &mut s,
+        "descriptor/ODASSL wall time without output projection, analytic matrices (≤ 5 ms)",
+        ok(od).and_then(|r| r.wall_s_unprojected),
+        5e-3,
+        "s",
+    );
+    ratio_line(
+        &mut s,
+        "descriptor/GGL function calls, analytic matrices (≤ 250)",
+        ok(ggl).map(|r| r.f_evals as f64),
+        250.5,
+        "calls",
+    );
+    ratio_line(
+        &mut s,
+        "reduced/BDF function calls, analytic Jacobian (≤ 100)",
+        ok(bdf).map(|r| r.f_evals as f64),
+        100.5,
+        "calls",
+    );
     if let Some(r) = od {
         let _ = writeln!(
             s,
@@ -268,15 +305,15 @@ pub fn report(options: &Options, table: &Table3, files: &[String]) -> String {
         );
     }
     s.push_str(
-        "\n(ODASSL's call bounds are strict, ‘fewer than’; the BDF bound is ‘≤ 152’, checked as \
-         < 152.5.)\n\n## Table 3 rows at the paper's tolerances\n\n\
-         | task | model/method | rtol | atol | wall ms median (min) | steps | f evals | Jacobians | factorisations | max ‖Φ‖ (samples / steps) | max err v_t | ω_t | f_n | q | error |\n\
+        "\n(ODASSL's 1991 call bounds are strict, ‘fewer than’; the bounds written ‘≤ N’ are \
+         checked as < N + 0.5.)\n\n## Table 3 rows at the paper's tolerances\n\n\
+         | task | model/method | rtol | atol | wall ms median (min) | steps | f evals (difference columns) | Jacobians (analytic derivative calls) | factorisations | max ‖Φ‖ (samples / steps) | max err v_t | ω_t | f_n | q | error |\n\
          |---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
     );
     for r in table.rows.iter().filter(|r| r.paper_tolerance) {
         let _ = writeln!(
             s,
-            "| {} | {}/{} | {} | {:.0e} | {} ({}) | {} | {} | {} | {} | {} / {} | {} | {} | {} | {} | {} |",
+            "| {} | {}/{} | {} | {:.0e} | {} ({}) | {} | {} ({}) | {} ({}) | {} | {} / {} | {} | {} | {} | {} | {} |",
             r.task,
             r.model,
             r.method,
@@ -286,7 +323,9 @@ pub fn report(options: &Options, table: &Table3, files: &[String]) -> String {
             ms(r.wall_s_runs.iter().copied().reduce(f64::min)),
             r.steps,
             r.f_evals,
+            r.fd_evals,
             r.jac_evals,
+            r.analytic_jacobian_evals,
             r.factorizations,
             sci(r.max_constraint_residual),
             sci(r.max_constraint_residual_steps),

@@ -25,9 +25,10 @@ use tether_constrained::{ConstraintData, ConstraintStack};
 use tether_dae::abm::{Abm, AbmOptions};
 use tether_dae::dopri5::{Dopri5, Dopri5Options};
 use tether_dae::mechanical::{Baumgarte, GglDae, Index1Ode, OverdeterminedMechanical};
+use tether_dae::problems::WithoutDerivatives;
 use tether_dae::{
-    Bdf, BdfDae, BdfOptions, DaeError, DaeIntegrator, EvalError, NoProjection, Odassl,
-    OdasslOptions, OdeIntegrator, Solution, SolveResult, SolverStats, StepProjection,
+    Bdf, BdfDae, BdfOptions, DaeError, DaeIntegrator, EvalError, MechanicalSystem, NoProjection,
+    Odassl, OdasslOptions, OdeIntegrator, Solution, SolveResult, SolverStats, StepProjection,
 };
 use tether_rbd::{Data, Model};
 
@@ -58,6 +59,10 @@ pub enum Method {
     Abm,
     /// Reduced model, BDF.
     Bdf,
+    /// [`Method::Odassl`] with the derivative hooks hidden: finite-difference matrices.
+    OdasslFiniteDifferences,
+    /// [`Method::Ggl`] with the derivative hooks hidden: finite-difference matrices.
+    GglFiniteDifferences,
 }
 
 impl Method {
@@ -71,9 +76,18 @@ impl Method {
         Method::Bdf,
     ];
 
+    /// The formulations that form iteration matrices, run again at Table 3's tolerances with
+    /// finite-difference matrices for comparison (not in the sweeps or the figures).
+    pub const FINITE_DIFFERENCES: [Method; 2] = [
+        Method::OdasslFiniteDifferences,
+        Method::GglFiniteDifferences,
+    ];
+
     /// Identifier in `table3.json`.
     pub fn name(self) -> &'static str {
         match self {
+            Method::OdasslFiniteDifferences => "odassl_fd",
+            Method::GglFiniteDifferences => "ggl_fd",
             Method::Odassl => "odassl",
             Method::Ggl => "ggl",
             Method::Baumgarte => "baumgarte",
@@ -86,7 +100,11 @@ impl Method {
     /// `"descriptor"` or `"reduced"`.
     pub fn model(self) -> &'static str {
         match self {
-            Method::Odassl | Method::Ggl | Method::Baumgarte => "descriptor",
+            Method::Odassl
+            | Method::Ggl
+            | Method::Baumgarte
+            | Method::OdasslFiniteDifferences
+            | Method::GglFiniteDifferences => "descriptor",
             _ => "reduced",
         }
     }
@@ -101,6 +119,8 @@ impl Method {
         match self {
             Method::Odassl => "overdetermined (q,v) + ODASSL (BDF, constrained Gauss-Newton)",
             Method::Ggl => "GGL index 2 (q,v,λ,μ) + BDF-DAE (IDA-style)",
+            Method::OdasslFiniteDifferences => "as odassl, finite-difference matrices",
+            Method::GglFiniteDifferences => "as ggl, finite-difference matrices",
             Method::Baumgarte => "index 1 + Baumgarte α=β=10/s + BDF",
             Method::Dopri5 => "ODE (q,q̇) + Dormand-Prince 5(4)",
             Method::Abm => "ODE (q,q̇) + Adams-Bashforth-Moulton",
@@ -259,39 +279,15 @@ fn build(
     let t_out = setup.output_times();
     let e = |e: DaeError| e.to_string();
     Ok(match method {
-        Method::Odassl => {
-            let mut problem = OverdeterminedMechanical::new(setup.descriptor()?);
-            let y0 = setup.start_state(&mut setup.feed_forward()?)?;
-            let (mut y, mut yp) = (vec![0.0; 12], vec![0.0; 12]);
-            problem
-                .consistent_derivative(0.0, &y0[..6], &y0[6..], &mut y, &mut yp)
-                .map_err(e)?;
-            let options = OdasslOptions {
-                bdf: bdf_options(tol, 12, false),
-                project_output,
-                ..Default::default()
-            };
-            let mut solver = Odassl::new(options).map_err(e)?;
-            Box::new(move |p| solver.solve_with_projection(&mut problem, 0.0, &y, &yp, &t_out, p))
-        }
-        Method::Ggl => {
-            let system = setup.descriptor()?;
-            let m = system.descriptor().stack().dim();
-            let mut problem = GglDae::new(system);
-            let y0 = setup.start_state(&mut setup.feed_forward()?)?;
-            let dim = 12 + 2 * m;
-            let (mut y, mut yp) = (vec![0.0; dim], vec![0.0; dim]);
-            problem
-                .consistent_derivative(0.0, &y0[..6], &y0[6..], &mut y, &mut yp)
-                .map_err(e)?;
-            // λ, μ are index-2 variables: their Newton and error weights scale with h.
-            let options = BdfOptions {
-                variable_index: Some(problem.variable_index()),
-                ..bdf_options(tol, dim, true)
-            };
-            let mut solver = BdfDae::new(options).map_err(e)?;
-            Box::new(move |p| solver.solve_with_projection(&mut problem, 0.0, &y, &yp, &t_out, p))
-        }
+        Method::Odassl => odassl(setup.descriptor()?, setup, tol, project_output)?,
+        Method::OdasslFiniteDifferences => odassl(
+            WithoutDerivatives(setup.descriptor()?),
+            setup,
+            tol,
+            project_output,
+        )?,
+        Method::Ggl => ggl(setup.descriptor()?, setup, tol)?,
+        Method::GglFiniteDifferences => ggl(WithoutDerivatives(setup.descriptor()?), setup, tol)?,
         Method::Baumgarte => {
             let rate = BAUMGARTE_RATE;
             let baumgarte = Baumgarte {
@@ -337,6 +333,59 @@ fn build(
             }
         }
     })
+}
+
+/// The `odassl` solver of `system` (the task's descriptor system, its hooks possibly hidden).
+fn odassl<S: MechanicalSystem + 'static>(
+    system: S,
+    setup: &TaskSetup,
+    tol: Tolerance,
+    project_output: bool,
+) -> Result<Solver, String> {
+    let t_out = setup.output_times();
+    let e = |e: DaeError| e.to_string();
+    let mut problem = OverdeterminedMechanical::new(system);
+    let y0 = setup.start_state(&mut setup.feed_forward()?)?;
+    let (mut y, mut yp) = (vec![0.0; 12], vec![0.0; 12]);
+    problem
+        .consistent_derivative(0.0, &y0[..6], &y0[6..], &mut y, &mut yp)
+        .map_err(e)?;
+    let options = OdasslOptions {
+        bdf: bdf_options(tol, 12, false),
+        project_output,
+        ..Default::default()
+    };
+    let mut solver = Odassl::new(options).map_err(e)?;
+    Ok(Box::new(move |p| {
+        solver.solve_with_projection(&mut problem, 0.0, &y, &yp, &t_out, p)
+    }))
+}
+
+/// The `ggl` solver of `system` (as [`odassl`]).
+fn ggl<S: MechanicalSystem + 'static>(
+    system: S,
+    setup: &TaskSetup,
+    tol: Tolerance,
+) -> Result<Solver, String> {
+    let t_out = setup.output_times();
+    let e = |e: DaeError| e.to_string();
+    let m = system.m();
+    let mut problem = GglDae::new(system);
+    let y0 = setup.start_state(&mut setup.feed_forward()?)?;
+    let dim = 12 + 2 * m;
+    let (mut y, mut yp) = (vec![0.0; dim], vec![0.0; dim]);
+    problem
+        .consistent_derivative(0.0, &y0[..6], &y0[6..], &mut y, &mut yp)
+        .map_err(e)?;
+    // λ, μ are index-2 variables: their Newton and error weights scale with h.
+    let options = BdfOptions {
+        variable_index: Some(problem.variable_index()),
+        ..bdf_options(tol, dim, true)
+    };
+    let mut solver = BdfDae::new(options).map_err(e)?;
+    Ok(Box::new(move |p| {
+        solver.solve_with_projection(&mut problem, 0.0, &y, &yp, &t_out, p)
+    }))
 }
 
 /// Runs `method` on `setup` at `tol`: one monitored solve, then `runs` timed solves.
@@ -394,23 +443,24 @@ pub fn run(method: Method, setup: &TaskSetup, tol: Tolerance, runs: usize) -> Ru
             }
         }
     }
-    let (interpolated_residuals, wall_s_unprojected) = if method == Method::Odassl {
-        match interpolated(method, setup, tol, runs) {
-            Ok((r, w)) => (Some(r), w),
-            Err(e) => {
-                return RunOutcome {
-                    solution,
-                    error: Some(format!("solve without output projection: {e}")),
-                    wall_s,
-                    step_residuals,
-                    interpolated_residuals: None,
-                    wall_s_unprojected: Vec::new(),
+    let (interpolated_residuals, wall_s_unprojected) =
+        if matches!(method, Method::Odassl | Method::OdasslFiniteDifferences) {
+            match interpolated(method, setup, tol, runs) {
+                Ok((r, w)) => (Some(r), w),
+                Err(e) => {
+                    return RunOutcome {
+                        solution,
+                        error: Some(format!("solve without output projection: {e}")),
+                        wall_s,
+                        step_residuals,
+                        interpolated_residuals: None,
+                        wall_s_unprojected: Vec::new(),
+                    }
                 }
             }
-        }
-    } else {
-        (None, Vec::new())
-    };
+        } else {
+            (None, Vec::new())
+        };
     RunOutcome {
         solution,
         error: None,

@@ -39,6 +39,10 @@ pub struct Row {
     pub f_evals: usize,
     /// Jacobian evaluations.
     pub jac_evals: usize,
+    /// Calls of analytic derivative callbacks (not in `f_evals`).
+    pub analytic_jacobian_evals: usize,
+    /// Finite-difference columns among `f_evals`.
+    pub fd_evals: usize,
     /// Factorisations counted by the solver.
     pub factorizations: usize,
     /// Newton / Gauss–Newton iterations of the correctors.
@@ -145,11 +149,11 @@ pub fn ms(x: Option<f64>) -> String {
     }
 }
 
-const HEADER: &str = "| task | model | method | rtol | atol | wall ms (median) | steps | rejected | f evals | Jacobians | factorisations | max ‖Φ‖ samples | max ‖Φ‖ steps | max ‖Gv‖ samples | max err v_t | max err ω_t | max err f_n | max err wrench | max err q | error |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+const HEADER: &str = "| task | model | method | rtol | atol | wall ms (median) | steps | rejected | f evals (difference columns) | Jacobians (analytic derivative calls) | factorisations | max ‖Φ‖ samples | max ‖Φ‖ steps | max ‖Gv‖ samples | max err v_t | max err ω_t | max err f_n | max err wrench | max err q | error |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
 
 fn row_line(r: &Row) -> String {
     format!(
-        "| {} | {} | {} | {} | {:.0e} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+        "| {} | {} | {} | {} | {:.0e} | {} | {} | {} | {} ({}) | {} ({}) | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
         r.task,
         r.model,
         r.method,
@@ -159,7 +163,9 @@ fn row_line(r: &Row) -> String {
         r.steps,
         r.rejected_steps,
         r.f_evals,
+        r.fd_evals,
         r.jac_evals,
+        r.analytic_jacobian_evals,
         r.factorizations,
         sci(r.max_constraint_residual),
         sci(r.max_constraint_residual_steps),
