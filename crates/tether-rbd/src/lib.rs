@@ -59,6 +59,7 @@ mod energy;
 mod error;
 mod fast_trig;
 mod frame_acceleration;
+mod frame_derivatives;
 mod jacobian;
 mod joint;
 mod kinematics;
@@ -80,6 +81,7 @@ pub use dh::{DhConvention, DhFrame, DhJoint, DhJointKind, DhTable, PUMA560_TOOL_
 pub use energy::{center_of_mass, kinetic_energy, potential_energy};
 pub use error::RbdError;
 pub use frame_acceleration::frame_classical_acceleration;
+pub use frame_derivatives::{frame_kinematics_derivatives, FrameDerivatives};
 pub use jacobian::{frame_jacobian, frame_jacobian_time_variation, ReferenceFrame};
 pub use kinematics::{forward_kinematics, frame_placement};
 pub use model::{

@@ -1,0 +1,195 @@
+//! Property tests of `frame_kinematics_derivatives` (LocalWorldAligned twist and classical
+//! acceleration of a frame, and their derivatives) over random states and frames of the bundled
+//! `models/puma560.urdf`, `models/panda.urdf`, the PUMA on a free-flying pedestal and the mimic
+//! arm of `tests/data/pinocchio/` (a missing file fails):
+//! - V, A and J against `frame_jacobian` · v and `frame_classical_acceleration` (exact, `EXACT_TOL`);
+//! - `∂V/∂q`, `∂A/∂q`, `∂A/∂q̇`, `∂A/∂q̈ = J` against central differences of
+//!   `frame_jacobian` · v and `frame_classical_acceleration` (tangent space through
+//!   `Model::integrate`), tolerance `FD_TOL` relative to `max(1, max |entry|, max |f|)`.
+
+use std::sync::LazyLock;
+
+use nalgebra::{DMatrix, DVector, UnitQuaternion};
+use proptest::prelude::*;
+use tether_rbd::{
+    frame_classical_acceleration, frame_jacobian, frame_kinematics_derivatives, Data,
+    FrameDerivatives, FrameId, Model, RbdError, ReferenceFrame,
+};
+
+const CASES: u32 = 32;
+/// Step of the central finite differences.
+const FD_STEP: f64 = 1e-6;
+/// Relative tolerance of a finite-difference comparison (truncation ~ step², round-off ~ ε/step).
+const FD_TOL: f64 = 1e-6;
+/// Relative tolerance of an identity between two exact computations.
+const EXACT_TOL: f64 = 1e-12;
+const NPARAM: usize = 40;
+const LWA: ReferenceFrame = ReferenceFrame::LocalWorldAligned;
+
+static MODELS: LazyLock<[Model; 4]> = LazyLock::new(|| {
+    [
+        bundled("models/puma560.urdf", false),
+        bundled("models/panda.urdf", false),
+        bundled(
+            "crates/tether-rbd/tests/data/pinocchio/puma560_pedestal.urdf",
+            true,
+        ),
+        bundled(
+            "crates/tether-rbd/tests/data/pinocchio/mimic_arm.urdf",
+            false,
+        ),
+    ]
+});
+
+fn bundled(file: &str, free_flyer: bool) -> Model {
+    let path = format!("{}/../../{file}", env!("CARGO_MANIFEST_DIR"));
+    let model = if free_flyer {
+        Model::from_urdf_file_with_free_flyer(&path)
+    } else {
+        Model::from_urdf_file(&path)
+    };
+    model.unwrap_or_else(|e| panic!("cannot load {path}: {e}"))
+}
+
+/// Random `(q, v, a)` of `model` from `p` (entries in [−1, 1]), quaternions unit.
+fn random_state(model: &Model, p: &[f64]) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+    let mut it = p.iter().cycle();
+    let mut next = || *it.next().unwrap();
+    let mut q: Vec<f64> = (0..model.nq()).map(|_| 2.0 * next()).collect();
+    if model.nq() != model.nv() {
+        let axis = nalgebra::Vector3::new(2.0 * next(), 2.0 * next(), 2.0 * next());
+        let quat = UnitQuaternion::from_scaled_axis(axis);
+        q[3..7].copy_from_slice(&[quat.i, quat.j, quat.k, quat.w]);
+    }
+    let v = (0..model.nv()).map(|_| 2.0 * next()).collect();
+    let a = (0..model.nv()).map(|_| 3.0 * next()).collect();
+    (q, v, a)
+}
+
+/// `max |analytic − differences| / max(1, max |analytic|, max |f|)`.
+fn fd_dev(analytic: &DMatrix<f64>, differences: &DMatrix<f64>, f: &DVector<f64>) -> f64 {
+    let scale = analytic.amax().max(f.amax()).max(1.0);
+    (analytic - differences).amax() / scale
+}
+
+/// Central differences (6 × nv) of `f` along `x ± h e_k`, or `q ⊕ (±h e_k)` if `model` is given.
+fn differences(
+    model: Option<&Model>,
+    x: &[f64],
+    nv: usize,
+    mut f: impl FnMut(&[f64]) -> DVector<f64>,
+) -> DMatrix<f64> {
+    let mut out = DMatrix::zeros(6, nv);
+    for k in 0..nv {
+        let (xp, xm) = match model {
+            Some(m) => {
+                let mut e = vec![0.0; nv];
+                e[k] = 1.0;
+                (
+                    m.integrate(x, &e, FD_STEP).unwrap().as_slice().to_vec(),
+                    m.integrate(x, &e, -FD_STEP).unwrap().as_slice().to_vec(),
+                )
+            }
+            None => {
+                let (mut xp, mut xm) = (x.to_vec(), x.to_vec());
+                xp[k] += FD_STEP;
+                xm[k] -= FD_STEP;
+                (xp, xm)
+            }
+        };
+        out.set_column(k, &((f(&xp) - f(&xm)) / (2.0 * FD_STEP)));
+    }
+    out
+}
+
+fn twist(model: &Model, data: &mut Data, q: &[f64], v: &[f64], frame: FrameId) -> DVector<f64> {
+    let mut jac = DMatrix::zeros(6, model.nv());
+    frame_jacobian(model, data, q, frame, LWA, &mut jac).unwrap();
+    jac * DVector::from_column_slice(v)
+}
+
+fn acceleration(
+    model: &Model,
+    data: &mut Data,
+    (q, v, a): (&[f64], &[f64], &[f64]),
+    frame: FrameId,
+) -> DVector<f64> {
+    let acc = frame_classical_acceleration(model, data, q, v, a, frame, LWA).unwrap();
+    DVector::from_column_slice(acc.as_slice())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(CASES))]
+
+    #[test]
+    fn frame_derivatives_match_central_differences(
+        which in 0usize..4,
+        pick in 0.0f64..1.0,
+        p in prop::collection::vec(-1.0f64..1.0, NPARAM),
+    ) {
+        let model = &MODELS[which];
+        let frame = FrameId(1 + ((model.frames().len() - 1) as f64 * pick) as usize);
+        let (q, v, a) = random_state(model, &p);
+        let nv = model.nv();
+        let mut data = Data::new(model);
+        let mut fd = FrameDerivatives::new(model);
+        frame_kinematics_derivatives(model, &mut fd, &q, &v, &a, frame).unwrap();
+
+        let mut jac = DMatrix::zeros(6, nv);
+        frame_jacobian(model, &mut data, &q, frame, LWA, &mut jac).unwrap();
+        let v0 = twist(model, &mut data, &q, &v, frame);
+        let a0 = acceleration(model, &mut data, (&q, &v, &a), frame);
+        let tw = DVector::from_column_slice(fd.twist().as_slice());
+        let ac = DVector::from_column_slice(fd.acceleration().as_slice());
+        let exact = |x: &DVector<f64>, y: &DVector<f64>| (x - y).amax() / y.amax().max(1.0);
+        prop_assert!((fd.jacobian() - &jac).amax() < EXACT_TOL * jac.amax().max(1.0));
+        prop_assert!(exact(&tw, &v0) < EXACT_TOL, "V: {:e}", exact(&tw, &v0));
+        prop_assert!(exact(&ac, &a0) < EXACT_TOL, "A: {:e}", exact(&ac, &a0));
+
+        let dv_dq = differences(Some(model), &q, nv, |q| twist(model, &mut data, q, &v, frame));
+        let dev = fd_dev(fd.twist_dq(), &dv_dq, &v0);
+        prop_assert!(dev < FD_TOL, "dV/dq: {:e}", dev);
+        let da_dq = differences(Some(model), &q, nv, |q| {
+            acceleration(model, &mut data, (q, &v, &a), frame)
+        });
+        let dev = fd_dev(fd.acceleration_dq(), &da_dq, &a0);
+        prop_assert!(dev < FD_TOL, "dA/dq: {:e}", dev);
+        let da_dv = differences(None, &v, nv, |v| {
+            acceleration(model, &mut data, (&q, v, &a), frame)
+        });
+        let dev = fd_dev(fd.acceleration_dv(), &da_dv, &a0);
+        prop_assert!(dev < FD_TOL, "dA/dv: {:e}", dev);
+        let da_da = differences(None, &a, nv, |a| {
+            acceleration(model, &mut data, (&q, &v, a), frame)
+        });
+        let dev = fd_dev(fd.jacobian(), &da_da, &a0);
+        prop_assert!(dev < FD_TOL, "dA/da: {:e}", dev);
+    }
+}
+
+#[test]
+fn wrong_inputs_are_typed_errors() {
+    let (puma, panda) = (&MODELS[0], &MODELS[1]);
+    let mut fd = FrameDerivatives::new(puma);
+    let tool = puma.frame_id("tool").unwrap();
+    let z = [0.0; 6];
+    assert!(matches!(
+        frame_kinematics_derivatives(puma, &mut fd, &z[..5], &z, &z, tool),
+        Err(RbdError::DimensionMismatch { .. })
+    ));
+    let mut nan = z;
+    nan[2] = f64::NAN;
+    assert!(matches!(
+        frame_kinematics_derivatives(puma, &mut fd, &z, &nan, &z, tool),
+        Err(RbdError::NonFinite { index: 2, .. })
+    ));
+    assert!(matches!(
+        frame_kinematics_derivatives(puma, &mut fd, &z, &z, &z, FrameId(puma.frames().len())),
+        Err(RbdError::InvalidId { .. })
+    ));
+    let (qp, vp) = (vec![0.0; panda.nq()], vec![0.0; panda.nv()]);
+    assert!(matches!(
+        frame_kinematics_derivatives(panda, &mut fd, &qp, &vp, &vp, FrameId(1)),
+        Err(RbdError::DimensionMismatch { .. })
+    ));
+}
