@@ -106,6 +106,7 @@ mod frame_kinematics;
 mod partition;
 mod partition_ode;
 mod reduced;
+mod reduced_jacobian;
 mod stack;
 mod task_frame;
 mod tool_ik;
@@ -128,6 +129,7 @@ pub use partition::{
 };
 pub use partition_ode::PartitionOde;
 pub use reduced::{ReducedData, ReducedOptions, ReducedSystem, ReducedTaskModel, TaskTerms};
+pub use reduced_jacobian::ReducedDerivatives;
 pub use stack::{ConstraintStack, FrameSlot, DEFAULT_RANK_TOLERANCE};
 pub use task_frame::{AxisRole, Helix, TaskFrame};
 pub use tool_ik::{JointState, ToolIkData, ToolIkOptions, ToolInverseKinematics};

@@ -25,7 +25,10 @@
 //! Forward: `Z = A⁻¹ (τ − Cx)` (faer LU with partial pivoting in preallocated storage).
 //! Inverse: `τ = A Z_d + Cx`. As an [`OdeSystem`] in `y = (q, q̇)` with `τ` from a
 //! [`TorqueInput`], any ODE integrator runs it; the natural constraints are not enforced, their
-//! drift is what [`ReducedTaskModel::constrained_velocity`] reports.
+//! drift is what [`ReducedTaskModel::constrained_velocity`] reports. Its analytic Jacobian
+//! (`crate::reduced_jacobian`, [`ReducedTaskModel::forward_dynamics_derivatives`]) holds τ
+//! fixed, so [`ReducedSystem`] offers it only for an input declared state-independent
+//! ([`ReducedSystem::with_state_independent_input`]).
 //!
 //! # Errors
 //! [`ConstrainedError::SingularTaskMatrix`] when the 2-norm condition number of `J` or of `A`
@@ -36,13 +39,14 @@ use std::sync::Arc;
 
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::lu::partial_pivoting::{factor, solve};
-use faer::{Mat, Par};
+use faer::{Mat, MatMut, Par};
 use nalgebra::{Matrix6, Rotation3, Vector6};
 use tether_dae::{EvalError, EvalResult, OdeSystem};
 use tether_rbd::{crba, gravity_torques, nonlinear_effects, Data, FrameId, Model};
 
 use crate::descriptor::TorqueInput;
 use crate::frame_kinematics::frame_kinematics;
+use crate::reduced_jacobian::{write_state_jacobian, ReducedDerivatives};
 use crate::stack::check_len;
 use crate::task_frame::AxisRole;
 use crate::{ConstrainedError, TaskFrame};
@@ -109,8 +113,8 @@ impl std::fmt::Debug for ReducedTaskModel {
 
 /// Every buffer of an evaluation of a [`ReducedTaskModel`].
 pub struct ReducedData {
-    rbd: Data,
-    terms: TaskTerms,
+    pub(crate) rbd: Data,
+    pub(crate) terms: TaskTerms,
     jac_buf: nalgebra::DMatrix<f64>,
     zero_a: Vec<f64>,
     tau: Vec<f64>,
@@ -222,6 +226,14 @@ impl ReducedTaskModel {
     pub fn task_frame(&self) -> &TaskFrame {
         &self.task
     }
+    /// The tool frame.
+    pub fn tool(&self) -> FrameId {
+        self.tool
+    }
+    /// The options.
+    pub fn options(&self) -> &ReducedOptions {
+        &self.options
+    }
     /// A [`ReducedData`] for this model.
     pub fn data(&self) -> ReducedData {
         ReducedData::new(self)
@@ -232,6 +244,8 @@ impl ReducedTaskModel {
         ReducedSystem {
             reduced: self.clone(),
             data: self.data(),
+            derivatives: ReducedDerivatives::new(self),
+            state_independent_input: false,
             input,
         }
     }
@@ -404,9 +418,17 @@ impl ReducedTaskModel {
 
 /// A [`ReducedTaskModel`] with its own [`ReducedData`] and torque input: the [`OdeSystem`] in
 /// `y = (q, q̇)` an integrator runs (one per thread).
+///
+/// Its analytic Jacobian `∂ẏ/∂y = [[0, I], [∂q̈/∂q, ∂q̈/∂q̇]]`
+/// ([`ReducedTaskModel::forward_dynamics_derivatives`]) holds the torque fixed, which is exact
+/// only for an input that depends on t alone. The system cannot tell that from the input, so
+/// it offers the Jacobian only after [`ReducedSystem::with_state_independent_input`]; by
+/// default integrators form it by finite differences.
 pub struct ReducedSystem<U> {
     reduced: ReducedTaskModel,
     data: ReducedData,
+    derivatives: ReducedDerivatives,
+    state_independent_input: bool,
     input: U,
 }
 
@@ -435,6 +457,19 @@ impl<U: TorqueInput> ReducedSystem<U> {
     pub fn input_mut(&mut self) -> &mut U {
         &mut self.input
     }
+
+    /// Declares that the input's τ depends on t only (an open-loop feed-forward such as
+    /// [`crate::DesiredTrajectory`], a [`crate::HeldTorque`]), which makes the analytic
+    /// Jacobian exact: [`OdeSystem::has_jacobian`] is then true.
+    pub fn with_state_independent_input(mut self) -> Self {
+        self.state_independent_input = true;
+        self
+    }
+
+    /// The derivatives of the last [`OdeSystem::jacobian`] evaluation.
+    pub fn derivatives(&self) -> &ReducedDerivatives {
+        &self.derivatives
+    }
 }
 
 impl<U: TorqueInput> OdeSystem for ReducedSystem<U> {
@@ -455,6 +490,29 @@ impl<U: TorqueInput> OdeSystem for ReducedSystem<U> {
         });
         self.data.tau = tau;
         out.map_err(EvalError::from_source)
+    }
+
+    fn has_jacobian(&self) -> bool {
+        self.state_independent_input
+    }
+
+    fn jacobian(&mut self, t: f64, y: &[f64], jac: MatMut<'_, f64>) -> EvalResult {
+        let (q, v) = y.split_at(6);
+        let mut tau = std::mem::take(&mut self.data.tau);
+        let r = self.input.torque(t, q, v, &mut tau);
+        let out = r.and_then(|()| {
+            self.reduced.forward_dynamics_derivatives(
+                &mut self.data,
+                &mut self.derivatives,
+                q,
+                v,
+                &tau,
+            )
+        });
+        self.data.tau = tau;
+        out.map_err(EvalError::from_source)?;
+        write_state_jacobian(&self.derivatives, jac);
+        Ok(())
     }
 }
 

@@ -168,6 +168,35 @@ impl TaskFrame {
         Vector6::new(a.x, a.y, a.z, 0.0, 0.0, 0.0)
     }
 
+    /// The derivative of [`Self::free_part`] when the frame turns with the angular velocity
+    /// `omega` (world; `∂R_t = [ω]× R_t`) and the twist changes by `d_twist`:
+    /// `ω ⊗ P x + P (dx − ω ⊗ x)` with `P = R6 S_free S_freeᵀ R6ᵀ` and `ω ⊗` the rotation of
+    /// both 3-blocks (from `∂P = [ω]× P − P [ω]×` per block).
+    pub fn free_part_derivative(
+        &self,
+        world_from_task: &Rotation3<f64>,
+        twist: &Vector6<f64>,
+        d_twist: &Vector6<f64>,
+        omega: &Vector3<f64>,
+    ) -> Vector6<f64> {
+        let turned = self.free_part(world_from_task, twist);
+        let moved = self.free_part(world_from_task, &(d_twist - rotate_blocks(omega, twist)));
+        rotate_blocks(omega, &turned) + moved
+    }
+
+    /// The derivative of [`Self::frame_acceleration`] from the free part `free` of the twist
+    /// and its derivative `d_free` ([`Self::free_part_derivative`]):
+    /// `[∂Ω_free × V_free + Ω_free × ∂V_free; 0]`.
+    pub fn frame_acceleration_derivative(
+        free: &Vector6<f64>,
+        d_free: &Vector6<f64>,
+    ) -> Vector6<f64> {
+        let (v, w) = (free.fixed_rows::<3>(0), free.fixed_rows::<3>(3));
+        let (dv, dw) = (d_free.fixed_rows::<3>(0), d_free.fixed_rows::<3>(3));
+        let a = dw.cross(&v) + w.cross(&dv);
+        Vector6::new(a.x, a.y, a.z, 0.0, 0.0, 0.0)
+    }
+
     /// The world-aligned 6-vector of task-frame axis `k` (`R6 e_k`).
     pub fn world_axis(&self, world_from_task: &Rotation3<f64>, k: usize) -> Vector6<f64> {
         let col: Vector3<f64> = world_from_task.matrix().column(k % 3).into_owned();
@@ -191,6 +220,14 @@ impl TaskFrame {
         let b = world_from_task * x.fixed_rows::<3>(3).into_owned();
         Vector6::new(a.x, a.y, a.z, b.x, b.y, b.z)
     }
+}
+
+/// `ω ⊗ x = [ω × x_lin; ω × x_ang]`: the change of a world-aligned 6-vector fixed in a frame
+/// that turns with `ω`.
+pub(crate) fn rotate_blocks(omega: &Vector3<f64>, x: &Vector6<f64>) -> Vector6<f64> {
+    let a = omega.cross(&x.fixed_rows::<3>(0));
+    let b = omega.cross(&x.fixed_rows::<3>(3));
+    Vector6::new(a.x, a.y, a.z, b.x, b.y, b.z)
 }
 
 /// The helix `r(l) = (a cos l, a sin l, c l)` of Tahboub et al. 1991, eq. (8), and its Frenet
