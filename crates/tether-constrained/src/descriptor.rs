@@ -22,6 +22,12 @@
 //! description with its own data and a torque input and is the `MechanicalSystem` the
 //! integrators run ([`DescriptorModel::system`]).
 //!
+//! Derivative hooks (`descriptor/derivatives.rs`, docs/theory/constraint-derivatives.md): every
+//! optional derivative of `MechanicalSystem`, from `tether_rbd::rnea_derivatives`, the stack's
+//! derivative methods and [`TorqueInput::torque_jacobians`]; present
+//! (`MechanicalSystem::has_derivatives`) when the torque input and every constraint provide
+//! theirs.
+//!
 //! Scope: the model must have `nq = nv` (no free-flyer quaternion), as `MechanicalSystem`
 //! requires. The `MechanicalSystem` callbacks allocate nothing; the inverse-dynamics helpers
 //! allocate small matrices (set-up and trajectory work, not integrator loops).
@@ -52,18 +58,26 @@ pub trait TorqueInput {
         tau: &mut [f64],
     ) -> Result<(), ConstrainedError>;
 
-    /// Whether [`Self::torque_jacobians`] is implemented (default `false`: a
-    /// [`DescriptorSystem`] under this input has no derivative hooks, so the integrators use
-    /// finite differences).
-    fn has_derivatives(&self) -> bool {
+    /// Whether τ depends on t alone (default `false`). Such an input has zero derivatives
+    /// without implementing [`Self::torque_jacobians`].
+    fn is_state_independent(&self) -> bool {
         false
     }
 
+    /// Whether [`Self::torque_jacobians`] is implemented (default: [`Self::is_state_independent`];
+    /// without it a [`DescriptorSystem`] under this input has no derivative hooks, so the
+    /// integrators use finite differences).
+    fn has_derivatives(&self) -> bool {
+        self.is_state_independent()
+    }
+
     /// Writes `∂τ/∂q` into `dtau_dq` and `∂τ/∂v` into `dtau_dv` (nv × nv each, zeroed by the
-    /// caller, so an input writes its non-zero entries only).
+    /// caller, so an input writes its non-zero entries only). The default writes nothing for a
+    /// state-independent input.
     ///
     /// # Errors
-    /// [`ConstrainedError::DerivativesNotProvided`] (the default); whatever the input reports.
+    /// [`ConstrainedError::DerivativesNotProvided`] (the default for an input that depends on
+    /// the state); whatever the input reports.
     fn torque_jacobians(
         &mut self,
         _t: f64,
@@ -72,6 +86,9 @@ pub trait TorqueInput {
         _dtau_dq: &mut DMatrix<f64>,
         _dtau_dv: &mut DMatrix<f64>,
     ) -> Result<(), ConstrainedError> {
+        if self.is_state_independent() {
+            return Ok(());
+        }
         Err(ConstrainedError::DerivativesNotProvided {
             what: "the torque input".to_string(),
         })
@@ -124,20 +141,9 @@ impl TorqueInput for HeldTorque {
         Ok(())
     }
 
-    fn has_derivatives(&self) -> bool {
-        true
-    }
-
     /// A held torque does not depend on `(q, v)`: both derivatives are zero.
-    fn torque_jacobians(
-        &mut self,
-        _t: f64,
-        _q: &[f64],
-        _v: &[f64],
-        _dtau_dq: &mut DMatrix<f64>,
-        _dtau_dv: &mut DMatrix<f64>,
-    ) -> Result<(), ConstrainedError> {
-        Ok(())
+    fn is_state_independent(&self) -> bool {
+        true
     }
 }
 
@@ -705,13 +711,9 @@ impl<U: TorqueInput> MechanicalSystem for DescriptorSystem<U> {
         w: &[f64],
         out: MatMut<'_, f64>,
     ) -> EvalResult {
-        let (model, stack) = (&self.descriptor.model, &self.descriptor.stack);
-        let DescriptorData {
-            rbd, constraints, ..
-        } = &mut self.data;
-        let c = stack
-            .jacobian_product_derivative(model, rbd, constraints, t, q, w)
-            .map_err(eval_err)?;
+        let c = self.with_stack(|s, model, rbd, c, _| {
+            s.jacobian_product_derivative(model, rbd, c, t, q, w)
+        })?;
         copy_into(c.jacobian_product_dq(), out);
         Ok(())
     }
@@ -723,13 +725,9 @@ impl<U: TorqueInput> MechanicalSystem for DescriptorSystem<U> {
         mu: &[f64],
         out: MatMut<'_, f64>,
     ) -> EvalResult {
-        let (model, stack) = (&self.descriptor.model, &self.descriptor.stack);
-        let DescriptorData {
-            rbd, constraints, ..
-        } = &mut self.data;
-        let c = stack
-            .jacobian_transpose_product_derivative(model, rbd, constraints, t, q, mu)
-            .map_err(eval_err)?;
+        let c = self.with_stack(|s, model, rbd, c, _| {
+            s.jacobian_transpose_product_derivative(model, rbd, c, t, q, mu)
+        })?;
         copy_into(c.jacobian_transpose_product_dq(), out);
         Ok(())
     }

@@ -180,6 +180,11 @@ impl<M: TaskMotion> TorqueInput for DesiredTrajectory<M> {
         tau.copy_from_slice(out.as_slice());
         Ok(())
     }
+
+    /// Open loop: τ_d(t) does not depend on `(q, v)`, both derivatives are zero.
+    fn is_state_independent(&self) -> bool {
+        true
+    }
 }
 
 #[cfg(test)]

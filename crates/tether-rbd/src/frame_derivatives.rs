@@ -40,6 +40,7 @@
 use nalgebra::{DMatrix, Vector3, Vector6};
 
 use crate::crba::{unit_motion, world_subspace};
+use crate::jacobian::{check_matrix, parts};
 use crate::model::{check_configuration, check_frame, check_vector, FrameId, Model};
 use crate::spatial::{motion_cross, Se3};
 use crate::world_placement::world_placement;
@@ -137,9 +138,9 @@ impl FrameDerivatives {
     ) -> Result<(), RbdError> {
         self.check_fits(model)?;
         check_vector("wrench", wrench.as_slice(), 6)?;
-        crate::jacobian::check_matrix("out", out, self.nv, self.nv)?;
-        let (f, p) = (linear(wrench), self.origin);
-        let n0 = angular(wrench) + p.cross(&f);
+        check_matrix("out", out, self.nv, self.nv)?;
+        let ((f, m), p) = (parts(wrench), self.origin);
+        let n0 = m + p.cross(&f);
         let f0 = Vector6::new(f.x, f.y, f.z, n0.x, n0.y, n0.z);
         let mut kb = self.body;
         while kb != 0 {
@@ -150,8 +151,9 @@ impl FrameDerivatives {
                 while jb != 0 {
                     for jk in 0..model.joint_nv[jb] {
                         let sj = self.subspaces[self.col_start[jb] + jk];
-                        let j_lin = linear(&sj) + angular(&sj).cross(&p);
-                        let mut entry = angular(&sk).dot(&j_lin.cross(&f));
+                        let (sj_lin, sj_ang) = parts(&sj);
+                        let j_lin = sj_lin + sj_ang.cross(&p);
+                        let mut entry = parts(&sk).1.dot(&j_lin.cross(&f));
                         // On one support path, j ≼ k exactly when j ≤ k (parent(i) < i).
                         if jb <= kb {
                             entry += motion_cross(&sj, &sk).dot(&f0);
@@ -183,16 +185,6 @@ impl FrameDerivatives {
         }
         Ok(())
     }
-}
-
-#[inline(always)]
-fn linear(m: &Vector6<f64>) -> Vector3<f64> {
-    m.fixed_rows::<3>(0).into_owned()
-}
-
-#[inline(always)]
-fn angular(m: &Vector6<f64>) -> Vector3<f64> {
-    m.fixed_rows::<3>(3).into_owned()
 }
 
 /// Adds `(lin, ang)` to column `col` of the 6-row matrix `m`.
@@ -232,10 +224,9 @@ pub fn frame_kinematics_derivatives(
     let p = ob.trans + ob.rot * model.frame_placements_se3[frame.0].trans;
     (out.body, out.origin) = (body, p);
     let (nu, alpha) = (out.velocities[body], out.accelerations[body]);
-    let omega = angular(&nu);
-    let vp = linear(&nu) + omega.cross(&p);
-    let alpha_ang = angular(&alpha);
-    let acc_lin = linear(&alpha) + alpha_ang.cross(&p) + omega.cross(&vp);
+    let ((nu_lin, omega), (alpha_lin, alpha_ang)) = (parts(&nu), parts(&alpha));
+    let vp = nu_lin + omega.cross(&p);
+    let acc_lin = alpha_lin + alpha_ang.cross(&p) + omega.cross(&vp);
     out.twist = Vector6::new(vp.x, vp.y, vp.z, omega.x, omega.y, omega.z);
     out.acceleration = Vector6::new(
         acc_lin.x,
@@ -266,18 +257,18 @@ pub fn frame_kinematics_derivatives(
         for k in 0..model.joint_nv[j] {
             let s = out.subspaces[out.col_start[j] + k];
             let col = model.idx_v[j] + k;
-            let s_ang = angular(&s);
-            let j_lin = linear(&s) + s_ang.cross(&p);
+            let (s_lin, s_ang) = parts(&s);
+            let j_lin = s_lin + s_ang.cross(&p);
             add_column(&mut out.jacobian, col, &j_lin, &s_ang);
 
             // ∂/∂q_j
             let dnu_q = motion_cross(&s, &dnu);
-            let dw_q = angular(&dnu_q);
-            let dvp_q = linear(&dnu_q) + dw_q.cross(&p) + omega.cross(&j_lin);
+            let (dnu_lin_q, dw_q) = parts(&dnu_q);
+            let dvp_q = dnu_lin_q + dw_q.cross(&p) + omega.cross(&j_lin);
             add_column(&mut out.twist_dq, col, &dvp_q, &dw_q);
             let dalpha_q = motion_cross(&s, &dalpha) - motion_cross(&motion_cross(&s, &nu_p), &dnu);
-            let da_ang_q = angular(&dalpha_q);
-            let da_lin_q = linear(&dalpha_q)
+            let (dalpha_lin_q, da_ang_q) = parts(&dalpha_q);
+            let da_lin_q = dalpha_lin_q
                 + da_ang_q.cross(&p)
                 + alpha_ang.cross(&j_lin)
                 + dw_q.cross(&vp)
@@ -286,9 +277,9 @@ pub fn frame_kinematics_derivatives(
 
             // ∂/∂q̇_j (∂ω/∂q̇_j = S_j,ang, ∂v_p/∂q̇_j = J_lin,j, ∂p/∂q̇_j = 0)
             let dalpha_v = motion_cross(&nu_j, &s) + motion_cross(&s, &dnu);
-            let da_ang_v = angular(&dalpha_v);
+            let (dalpha_lin_v, da_ang_v) = parts(&dalpha_v);
             let da_lin_v =
-                linear(&dalpha_v) + da_ang_v.cross(&p) + s_ang.cross(&vp) + omega.cross(&j_lin);
+                dalpha_lin_v + da_ang_v.cross(&p) + s_ang.cross(&vp) + omega.cross(&j_lin);
             add_column(&mut out.acceleration_dv, col, &da_lin_v, &da_ang_v);
         }
         j = parent;

@@ -70,7 +70,7 @@ pub(crate) fn check_matrix(
 
 /// Splits a spatial vector into its linear and angular 3-vectors.
 #[inline(always)]
-fn parts(m: &Vector6<f64>) -> (Vector3<f64>, Vector3<f64>) {
+pub(crate) fn parts(m: &Vector6<f64>) -> (Vector3<f64>, Vector3<f64>) {
     (
         m.fixed_rows::<3>(0).into_owned(),
         m.fixed_rows::<3>(3).into_owned(),

@@ -73,14 +73,15 @@ fn fd_dev(analytic: &DMatrix<f64>, differences: &DMatrix<f64>, f: &DVector<f64>)
     (analytic - differences).amax() / scale
 }
 
-/// Central differences (6 × nv) of `f` along `x ± h e_k`, or `q ⊕ (±h e_k)` if `model` is given.
+/// Central differences (len f × nv) of `f` along `x ± h e_k`, or `q ⊕ (±h e_k)` if `model` is
+/// given.
 fn differences(
     model: Option<&Model>,
     x: &[f64],
     nv: usize,
     mut f: impl FnMut(&[f64]) -> DVector<f64>,
 ) -> DMatrix<f64> {
-    let mut out = DMatrix::zeros(6, nv);
+    let mut out = DMatrix::zeros(f(x).len(), nv);
     for k in 0..nv {
         let (xp, xm) = match model {
             Some(m) => {
@@ -119,6 +120,17 @@ fn acceleration(
     DVector::from_column_slice(acc.as_slice())
 }
 
+/// A case: model `which`, the frame at `pick ∈ [0, 1)` of its frames (the universe excluded)
+/// and a random state.
+type Case = (&'static Model, FrameId, Vec<f64>, Vec<f64>, Vec<f64>);
+
+fn case(which: usize, pick: f64, p: &[f64]) -> Case {
+    let model = &MODELS[which];
+    let frame = FrameId(1 + ((model.frames().len() - 1) as f64 * pick) as usize);
+    let (q, v, a) = random_state(model, p);
+    (model, frame, q, v, a)
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(CASES))]
 
@@ -128,9 +140,7 @@ proptest! {
         pick in 0.0f64..1.0,
         p in prop::collection::vec(-1.0f64..1.0, NPARAM),
     ) {
-        let model = &MODELS[which];
-        let frame = FrameId(1 + ((model.frames().len() - 1) as f64 * pick) as usize);
-        let (q, v, a) = random_state(model, &p);
+        let (model, frame, q, v, a) = case(which, pick, &p);
         let nv = model.nv();
         let mut data = Data::new(model);
         let mut fd = FrameDerivatives::new(model);
@@ -166,10 +176,6 @@ proptest! {
         let dev = fd_dev(fd.jacobian(), &da_da, &a0);
         prop_assert!(dev < FD_TOL, "dA/da: {:e}", dev);
     }
-}
-
-proptest! {
-    #![proptest_config(ProptestConfig::with_cases(CASES))]
 
     #[test]
     fn jacobian_transpose_derivative_matches_central_differences(
@@ -177,9 +183,7 @@ proptest! {
         pick in 0.0f64..1.0,
         p in prop::collection::vec(-1.0f64..1.0, NPARAM),
     ) {
-        let model = &MODELS[which];
-        let frame = FrameId(1 + ((model.frames().len() - 1) as f64 * pick) as usize);
-        let (q, v, a) = random_state(model, &p);
+        let (model, frame, q, v, a) = case(which, pick, &p);
         let nv = model.nv();
         let wrench = Vector6::from_fn(|i, _| 3.0 * p[(7 * i + 3) % NPARAM]);
         let mut fd = FrameDerivatives::new(model);
@@ -194,16 +198,8 @@ proptest! {
             jac.transpose() * DVector::from_column_slice(wrench.as_slice())
         };
         let f0 = jtw(&q);
-        let mut differences = DMatrix::zeros(nv, nv);
-        for k in 0..nv {
-            let mut e = vec![0.0; nv];
-            e[k] = 1.0;
-            let qp = model.integrate(&q, &e, FD_STEP).unwrap();
-            let qm = model.integrate(&q, &e, -FD_STEP).unwrap();
-            let col = (jtw(qp.as_slice()) - jtw(qm.as_slice())) / (2.0 * FD_STEP);
-            differences.set_column(k, &col);
-        }
-        let dev = fd_dev(&analytic, &differences, &f0);
+        let fd_q = differences(Some(model), &q, nv, jtw);
+        let dev = fd_dev(&analytic, &fd_q, &f0);
         prop_assert!(dev < FD_TOL, "d(J^T W)/dq: {:e}", dev);
     }
 }

@@ -72,9 +72,8 @@ impl Family for PointOnCircle {
         at: FrameMotion<'_>,
         out: &mut [RowDerivatives],
     ) -> Result<(), ConstrainedError> {
-        let (_, v) = axis_local(&self.world_from_axis, at);
         out[0] = RowDerivatives::zero();
-        out[1] = radial_derivatives(&self.world_from_axis, &v);
+        out[1] = radial_derivatives(&self.world_from_axis, at);
         Ok(())
     }
 }

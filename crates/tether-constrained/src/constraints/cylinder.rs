@@ -97,11 +97,12 @@ pub(crate) fn radial_row(
     ))
 }
 
-/// The derivatives of [`radial_row`] (module documentation).
+/// The derivatives of [`radial_row`] (module documentation) for the frame at `at`.
 pub(crate) fn radial_derivatives(
     world_from_axis: &Isometry3<f64>,
-    local_velocity: &Vector3<f64>,
+    at: FrameMotion<'_>,
 ) -> RowDerivatives {
+    let (_, local_velocity) = axis_local(world_from_axis, at);
     let r = world_from_axis.rotation.to_rotation_matrix().into_inner();
     let p = Matrix3::from_diagonal(&Vector3::new(2.0, 2.0, 0.0));
     let dv = r * Vector3::new(4.0 * local_velocity.x, 4.0 * local_velocity.y, 0.0);
@@ -123,8 +124,7 @@ impl Family for PointOnCylinder {
         at: FrameMotion<'_>,
         out: &mut [RowDerivatives],
     ) -> Result<(), ConstrainedError> {
-        let (_, v) = axis_local(&self.world_from_axis, at);
-        out[0] = radial_derivatives(&self.world_from_axis, &v);
+        out[0] = radial_derivatives(&self.world_from_axis, at);
         Ok(())
     }
 }

@@ -15,10 +15,10 @@
 
 use faer::MatMut;
 use tether_dae::EvalError;
-use tether_rbd::rnea_derivatives;
+use tether_rbd::{rnea_derivatives, Data, Model};
 
 use super::{eval_err, DescriptorData, DescriptorSystem, TorqueInput};
-use crate::{ConstrainedError, ConstraintData};
+use crate::{ConstrainedError, ConstraintData, ConstraintStack};
 
 impl<U: TorqueInput> DescriptorSystem<U> {
     /// Writes `∂f/∂q`, `∂f/∂v` of `f = τ − h` (module documentation).
@@ -79,6 +79,28 @@ impl<U: TorqueInput> DescriptorSystem<U> {
         Ok(())
     }
 
+    /// Runs the stack method `f` (a derivative method) on this system's model and data; its
+    /// last argument is a zero velocity.
+    pub(super) fn with_stack<'s>(
+        &'s mut self,
+        f: impl FnOnce(
+            &ConstraintStack,
+            &Model,
+            &mut Data,
+            &'s mut ConstraintData,
+            &[f64],
+        ) -> Result<&'s ConstraintData, ConstrainedError>,
+    ) -> Result<&'s ConstraintData, EvalError> {
+        let (model, stack) = (&self.descriptor.model, &self.descriptor.stack);
+        let DescriptorData {
+            rbd,
+            constraints,
+            zero_v,
+            ..
+        } = &mut self.data;
+        f(stack, model, rbd, constraints, zero_v.as_slice()).map_err(eval_err)
+    }
+
     /// [`crate::ConstraintStack::evaluate_derivatives`] at `(t, q, v)` (`v = None`: zero) into
     /// this system's data.
     pub(super) fn constraint_derivatives(
@@ -87,17 +109,9 @@ impl<U: TorqueInput> DescriptorSystem<U> {
         q: &[f64],
         v: Option<&[f64]>,
     ) -> Result<&ConstraintData, EvalError> {
-        let (model, stack) = (&self.descriptor.model, &self.descriptor.stack);
-        let DescriptorData {
-            rbd,
-            constraints,
-            zero_v,
-            ..
-        } = &mut self.data;
-        let v = v.unwrap_or(zero_v.as_slice());
-        stack
-            .evaluate_derivatives(model, rbd, constraints, t, q, v)
-            .map_err(eval_err)
+        self.with_stack(|s, model, rbd, c, zero| {
+            s.evaluate_derivatives(model, rbd, c, t, q, v.unwrap_or(zero))
+        })
     }
 }
 
