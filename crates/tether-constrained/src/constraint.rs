@@ -285,8 +285,8 @@ pub(crate) mod testing {
     }
 
     /// Checks the [`RowDerivatives`] of `c` at time `t` by central differences: along the
-    /// motion (`d/dt c_i = (∂c_i/∂X) [V; Ω]`, `d/dt d_i = (∂d_i/∂X) [V; Ω] + (∂d_i/∂[V; Ω])
-    /// [p̈; Ω̇]`), and at the pose and twist of the motion in each of the six pose directions
+    /// motion with the constraint's own time held at `t` (`d/ds c_i = (∂c_i/∂X) [V; Ω]`,
+    /// `d/ds d_i = (∂d_i/∂X) [V; Ω] + (∂d_i/∂[V; Ω]) [p̈; Ω̇]`), and at the pose and twist of the motion in each of the six pose directions
     /// (`X ⊕ ±h e_k`, rotations `exp(±h [e_k]×) R` in world axes) and twist directions, which
     /// determines every entry of `∂c_i/∂X`, `∂d_i/∂X`, `∂d_i/∂[V; Ω]` and `∂Φ_t,i/∂X`. Returns
     /// the largest error.
@@ -326,7 +326,8 @@ pub(crate) mod testing {
                 err = err.max(ec).max(ed.abs()).max(et.abs());
             }
         };
-        let along = |s: f64| eval(s, &m.placement(s), &m.twist(s));
+        // Along the motion at the constraint's time t held fixed: no explicit time terms.
+        let along = |s: f64| eval(t, &m.placement(s), &m.twist(s));
         compare(&along(t + h), &along(t - h), Dir::Motion);
         for k in 0..6 {
             let moved = |sign: f64| {
@@ -349,6 +350,99 @@ pub(crate) mod testing {
             compare(&turned(1.0), &turned(-1.0), Dir::Twist(k));
         }
         err
+    }
+
+    /// A rheonomic test constraint: the frame origin on the plane through `o` whose unit normal
+    /// `n(t) = Rz(w t) n₀` turns about the world z axis,
+    ///
+    /// ```text
+    /// Φ = nᵀ (p − o),  c = [n; 0],  Φ_t = ṅᵀ (p − o),  d = 2 ṅᵀ V + n̈ᵀ (p − o)
+    /// ∂c/∂X = 0,  ∂Φ_t/∂p = ṅ,  ∂d/∂p = n̈,  ∂d/∂V = 2 ṅ
+    /// ```
+    #[derive(Debug)]
+    pub(crate) struct TurningPlane {
+        pub o: Vector3<f64>,
+        pub n0: Vector3<f64>,
+        pub w: f64,
+    }
+
+    impl TurningPlane {
+        /// `(n, ṅ, n̈)` at t.
+        fn normal(&self, t: f64) -> [Vector3<f64>; 3] {
+            let r = Rotation3::from_axis_angle(&Vector3::z_axis(), self.w * t);
+            let n = r * self.n0;
+            let dn = Vector3::z().cross(&n) * self.w;
+            let ddn = Vector3::z().cross(&dn) * self.w;
+            [n, dn, ddn]
+        }
+    }
+
+    impl HolonomicConstraint for TurningPlane {
+        fn frame_name(&self) -> &str {
+            "tool"
+        }
+        fn dim(&self) -> usize {
+            1
+        }
+        fn row_name(&self, _row: usize) -> String {
+            "turning plane".to_string()
+        }
+        fn evaluate(
+            &self,
+            t: f64,
+            pose: &Isometry3<f64>,
+            twist: &Vector6<f64>,
+            rows: &mut [ConstraintRow],
+        ) -> Result<(), ConstrainedError> {
+            let [n, dn, ddn] = self.normal(t);
+            let r = pose.translation.vector - self.o;
+            let v = twist.fixed_rows::<3>(0);
+            rows[0] = ConstraintRow {
+                residual: n.dot(&r),
+                gradient: Vector6::new(n.x, n.y, n.z, 0.0, 0.0, 0.0),
+                time_derivative: dn.dot(&r),
+                drift: 2.0 * dn.dot(&v) + ddn.dot(&r),
+            };
+            Ok(())
+        }
+        fn has_derivatives(&self) -> bool {
+            true
+        }
+        fn evaluate_derivatives(
+            &self,
+            t: f64,
+            _pose: &Isometry3<f64>,
+            _twist: &Vector6<f64>,
+            rows: &mut [RowDerivatives],
+        ) -> Result<(), ConstrainedError> {
+            let [_, dn, ddn] = self.normal(t);
+            let mut d = RowDerivatives::zero();
+            d.time_derivative_gradient
+                .fixed_rows_mut::<3>(0)
+                .copy_from(&dn);
+            d.drift_pose_gradient.fixed_rows_mut::<3>(0).copy_from(&ddn);
+            d.drift_twist_gradient
+                .fixed_rows_mut::<3>(0)
+                .copy_from(&(dn * 2.0));
+            rows[0] = d;
+            Ok(())
+        }
+    }
+
+    #[test]
+    fn turning_plane_rows_and_derivatives_match_finite_differences() {
+        let c = TurningPlane {
+            o: Vector3::new(0.1, -0.2, 0.3),
+            n0: Vector3::new(0.6, 0.0, 0.8),
+            w: 0.7,
+        };
+        let m = generic_motion(Vector3::new(0.4, 0.1, -0.2));
+        for t in [-0.3, 0.0, 0.5] {
+            let (e1, e2) = check_rows(&c, &m, t);
+            assert!(e1 < 1e-8 && e2 < 1e-6, "t = {t}: {e1} {e2}");
+            let ed = check_row_derivatives(&c, &m, t);
+            assert!(ed < 1e-7, "t = {t}: derivatives {ed}");
+        }
     }
 
     /// A direction of [`check_row_derivatives`].

@@ -148,7 +148,21 @@ mod tests {
         stack
     }
 
-    /// The default check (relative and absolute tolerance 1e-6) at two states of each system.
+    /// The peg constraints and a rheonomic row (`∂Φ_t/∂q ≠ 0`).
+    fn rheonomic_stack() -> ConstraintStack {
+        let model = puma();
+        let mut stack = peg_stack(&model).1;
+        let plane = crate::constraint::testing::TurningPlane {
+            o: nalgebra::Vector3::new(0.5, 0.1, 0.4),
+            n0: nalgebra::Vector3::new(0.0, 0.6, 0.8),
+            w: 0.9,
+        };
+        stack.push(&model, Box::new(plane)).unwrap();
+        stack
+    }
+
+    /// The default check (relative and absolute tolerance 1e-6) at two states of each system
+    /// (peg in hole, helix machining, peg with a rheonomic row).
     #[test]
     fn derivative_check_passes_on_the_peg_and_machining_systems() {
         let tau = DVector::from_column_slice(&[1.0, -2.0, 3.0, 0.5, -0.25, 0.1]);
@@ -156,7 +170,7 @@ mod tests {
         let (q0, _) = peg_stack(&puma());
         let v0 = [0.2, -0.1, 0.3, 0.4, -0.2, 0.1];
         for velocity_terms in [true, false] {
-            let stacks = [peg_stack(&puma()).1, machining_stack()];
+            let stacks = [peg_stack(&puma()).1, machining_stack(), rheonomic_stack()];
             for stack in stacks {
                 let mut system =
                     descriptor(stack, velocity_terms).system(HeldTorque::new(tau.clone()));
@@ -167,6 +181,71 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// Every formulation runs with its derivative check on (first evaluation compared with
+    /// central differences) and forms its matrices without a finite-difference column.
+    #[test]
+    fn formulations_with_the_derivative_check_integrate_the_peg_system() {
+        use tether_dae::mechanical::{GglDae, Index1Ode, OverdeterminedMechanical};
+        use tether_dae::{
+            Bdf, BdfDae, BdfOptions, DaeIntegrator, Odassl, OdasslOptions, OdeIntegrator,
+        };
+        let model = puma();
+        let (q0, stack) = peg_stack(&model);
+        let mut data = tether_rbd::Data::new(&model);
+        let hold = tether_rbd::gravity_torques(&model, &mut data, &q0)
+            .unwrap()
+            .clone();
+        let tau = hold + DVector::from_column_slice(&[0.5, -0.4, 0.3, 0.2, -0.1, 0.1]);
+        let system = descriptor(stack, true).system(HeldTorque::new(tau));
+        let check = DerivativeCheck::default();
+        let t_out = [0.01, 0.02];
+        let (v0, y0) = ([0.0; 6], [q0, [0.0; 6]].concat());
+        let options = || BdfOptions::with_tolerances(1e-8, 1e-8);
+
+        let mut ode = Index1Ode::new(system.clone())
+            .with_derivative_check(check)
+            .unwrap();
+        let sol = Bdf::new(options())
+            .unwrap()
+            .solve(&mut ode, 0.0, &y0, &t_out)
+            .unwrap();
+        assert_eq!(sol.stats.fd_evals, 0, "index 1");
+
+        let mut ggl = GglDae::new(system.clone())
+            .with_derivative_check(check)
+            .unwrap();
+        let dim = 12 + 2 * 4;
+        let (mut y, mut yp) = (vec![0.0; dim], vec![0.0; dim]);
+        ggl.consistent_derivative(0.0, &q0, &v0, &mut y, &mut yp)
+            .unwrap();
+        let ggl_options = BdfOptions {
+            variable_index: Some(ggl.variable_index()),
+            suppress_algebraic: true,
+            ..options()
+        };
+        let sol = BdfDae::new(ggl_options)
+            .unwrap()
+            .solve(&mut ggl, 0.0, &y, &yp, &t_out)
+            .unwrap();
+        assert_eq!(sol.stats.fd_evals, 0, "ggl");
+
+        let mut od = OverdeterminedMechanical::new(system)
+            .with_derivative_check(check)
+            .unwrap();
+        let (mut y, mut yp) = (vec![0.0; 12], vec![0.0; 12]);
+        od.consistent_derivative(0.0, &q0, &v0, &mut y, &mut yp)
+            .unwrap();
+        let odassl = OdasslOptions {
+            bdf: options(),
+            ..Default::default()
+        };
+        let sol = Odassl::new(odassl)
+            .unwrap()
+            .solve(&mut od, 0.0, &y, &yp, &t_out)
+            .unwrap();
+        assert_eq!(sol.stats.fd_evals, 0, "odassl");
     }
 
     /// A wrong hook is caught: the check compares with central differences of the callbacks.

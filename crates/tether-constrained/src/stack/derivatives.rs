@@ -376,6 +376,31 @@ mod tests {
         assert!(asym < 1e-12, "{asym:e}");
     }
 
+    /// A rheonomic row (non-zero `∂Φ_t/∂q`) next to the peg constraints.
+    #[test]
+    fn a_rheonomic_row_matches_finite_differences() {
+        use crate::constraint::testing::TurningPlane;
+        let model = puma();
+        let (q0, mut stack) = peg_stack(&model);
+        let plane = TurningPlane {
+            o: nalgebra::Vector3::new(0.5, 0.1, 0.4),
+            n0: nalgebra::Vector3::new(0.0, 0.6, 0.8),
+            w: 0.9,
+        };
+        stack.push(&model, Box::new(plane)).unwrap();
+        let (_, v, w) = generic_state();
+        let mu = [0.7, -1.2, 0.4, 1.5, -0.8];
+        let (dev, asym) = deviations(&stack, &q0, &v, &w, &mu);
+        assert!(dev < FD_TOL, "{dev:e}");
+        assert!(asym < 1e-12, "{asym:e}");
+        let mut data = Data::new(&model);
+        let mut out = stack.data();
+        let c = stack
+            .evaluate_derivatives(&model, &mut data, &mut out, 0.2, &q0, &v)
+            .unwrap();
+        assert!(c.time_derivative_dq().row(4).amax() > 0.1);
+    }
+
     /// A constraint without second-order geometry.
     #[derive(Debug)]
     struct Opaque;
