@@ -34,7 +34,11 @@
 //! twist δ ∈ ℝ⁶, whose world image is `⁰X S δ`, as in [`crate::rnea_derivatives`]); free-flyer
 //! roots and mimic joints (whose column adds into that of the joint they mimic) are supported.
 //!
-//! Cost O(d) per column (d the depth of the frame's body); allocation: none, every buffer is in
+//! From the same pass, [`FrameDerivatives::add_jacobian_transpose_derivative`] gives
+//! `∂(Jᵀ W)/∂q` for a fixed wrench W (what `∂(Gᵀ μ)/∂q` of a constraint stack needs).
+//!
+//! Cost: one forward pass over bodies `1..=f`, then O(1) per support column (O(d²) for
+//! `∂(Jᵀ W)/∂q`, d the depth of the frame's body). Allocation: none, every buffer is in
 //! [`FrameDerivatives`].
 
 use nalgebra::{DMatrix, Vector3, Vector6};
