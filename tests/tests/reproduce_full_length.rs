@@ -4,8 +4,8 @@
 //!
 //! - Tahboub et al. 1991, the 10 s peg-in-hole task at Table 3's tolerances: the work counts of
 //!   the descriptor model with ODASSL and GGL (analytic iteration matrices, and ODASSL with
-//!   finite-difference ones) and of the reduced model with BDF are deterministic and asserted
-//!   exactly; the constraint residual of ODASSL at its accepted steps is at most
+//!   finite-difference ones) and of the reduced model with BDF (analytic Jacobian) are
+//!   deterministic and asserted exactly; the constraint residual of ODASSL at its accepted steps is at most
 //!   1e-12 (its `constraint_tol`), at the 0.01 s outputs too (output projection).
 //! - Hassan, Wali & Abdalla, the 20 s run with the nominal controller model: the RMS motion and
 //!   force errors are those of the report to 1e-3 relative (they are sums over 2000 samples of a
@@ -94,8 +94,12 @@ fn tahboub1991_full_peg_in_hole_counts_at_table3_tolerances() {
     let bdf = peg_row(rows, "reduced", "bdf");
     println!("reduced bdf: {bdf}");
     assert!(bdf["error"].is_null(), "{}", bdf["error"]);
+    // The analytic Jacobian of the reduced model (the feed-forward input is state-independent):
+    // at most 100 calls.
     assert_eq!(num(bdf, "steps"), 73.0);
-    assert_eq!(num(bdf, "f_evals"), 139.0);
+    assert_eq!(num(bdf, "f_evals"), 91.0);
+    assert!(num(bdf, "f_evals") <= 100.0);
+    assert_eq!(num(bdf, "fd_evals"), 0.0);
     assert_eq!(num(bdf, "jac_evals"), 4.0);
     // The reduced model does not see the constraints: its drift is the integration error.
     let drift = num(bdf, "max_constraint_residual");

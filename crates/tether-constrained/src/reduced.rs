@@ -26,9 +26,9 @@
 //! Inverse: `τ = A Z_d + Cx`. As an [`OdeSystem`] in `y = (q, q̇)` with `τ` from a
 //! [`TorqueInput`], any ODE integrator runs it; the natural constraints are not enforced, their
 //! drift is what [`ReducedTaskModel::constrained_velocity`] reports. Its analytic Jacobian
-//! (`crate::reduced_jacobian`, [`ReducedTaskModel::forward_dynamics_derivatives`]) holds τ
-//! fixed, so [`ReducedSystem`] offers it only for an input declared state-independent
-//! ([`ReducedSystem::with_state_independent_input`]).
+//! (`crate::reduced_jacobian`, [`ReducedTaskModel::forward_dynamics_derivatives`], with the
+//! input's derivatives through `∂q̈/∂τ`) exists for an input that provides its derivatives
+//! ([`TorqueInput::has_derivatives`]).
 //!
 //! # Errors
 //! [`ConstrainedError::SingularTaskMatrix`] when the 2-norm condition number of `J` or of `A`
@@ -40,7 +40,7 @@ use std::sync::Arc;
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::lu::partial_pivoting::{factor, solve};
 use faer::{Mat, MatMut, Par};
-use nalgebra::{Matrix6, Rotation3, Vector6};
+use nalgebra::{DMatrix, Matrix6, Rotation3, Vector6};
 use tether_dae::{EvalError, EvalResult, OdeSystem};
 use tether_rbd::{crba, gravity_torques, nonlinear_effects, Data, FrameId, Model};
 
@@ -245,7 +245,7 @@ impl ReducedTaskModel {
             reduced: self.clone(),
             data: self.data(),
             derivatives: ReducedDerivatives::new(self),
-            state_independent_input: false,
+            dtau: (DMatrix::zeros(6, 6), DMatrix::zeros(6, 6)),
             input,
         }
     }
@@ -419,16 +419,18 @@ impl ReducedTaskModel {
 /// A [`ReducedTaskModel`] with its own [`ReducedData`] and torque input: the [`OdeSystem`] in
 /// `y = (q, q̇)` an integrator runs (one per thread).
 ///
-/// Its analytic Jacobian `∂ẏ/∂y = [[0, I], [∂q̈/∂q, ∂q̈/∂q̇]]`
-/// ([`ReducedTaskModel::forward_dynamics_derivatives`]) holds the torque fixed, which is exact
-/// only for an input that depends on t alone. The system cannot tell that from the input, so
-/// it offers the Jacobian only after [`ReducedSystem::with_state_independent_input`]; by
-/// default integrators form it by finite differences.
+/// Its analytic Jacobian `∂ẏ/∂y = [[0, I], [∂q̈/∂q + ∂q̈/∂τ ∂τ/∂q, ∂q̈/∂q̇ + ∂q̈/∂τ ∂τ/∂q̇]]`
+/// ([`ReducedTaskModel::forward_dynamics_derivatives`] and the input's
+/// [`TorqueInput::torque_jacobians`]) exists when the input provides its derivatives
+/// ([`TorqueInput::has_derivatives`]: a state-independent input such as
+/// [`crate::DesiredTrajectory`] or [`crate::HeldTorque`] does); otherwise integrators form the
+/// Jacobian by finite differences.
 pub struct ReducedSystem<U> {
     reduced: ReducedTaskModel,
     data: ReducedData,
     derivatives: ReducedDerivatives,
-    state_independent_input: bool,
+    /// `∂τ/∂q`, `∂τ/∂q̇` of the input.
+    dtau: (DMatrix<f64>, DMatrix<f64>),
     input: U,
 }
 
@@ -458,14 +460,6 @@ impl<U: TorqueInput> ReducedSystem<U> {
         &mut self.input
     }
 
-    /// Declares that the input's τ depends on t only (an open-loop feed-forward such as
-    /// [`crate::DesiredTrajectory`], a [`crate::HeldTorque`]), which makes the analytic
-    /// Jacobian exact: [`OdeSystem::has_jacobian`] is then true.
-    pub fn with_state_independent_input(mut self) -> Self {
-        self.state_independent_input = true;
-        self
-    }
-
     /// The derivatives of the last [`OdeSystem::jacobian`] evaluation.
     pub fn derivatives(&self) -> &ReducedDerivatives {
         &self.derivatives
@@ -493,14 +487,17 @@ impl<U: TorqueInput> OdeSystem for ReducedSystem<U> {
     }
 
     fn has_jacobian(&self) -> bool {
-        self.state_independent_input
+        self.input.has_derivatives()
     }
 
     fn jacobian(&mut self, t: f64, y: &[f64], jac: MatMut<'_, f64>) -> EvalResult {
         let (q, v) = y.split_at(6);
         let mut tau = std::mem::take(&mut self.data.tau);
-        let r = self.input.torque(t, q, v, &mut tau);
-        let out = r.and_then(|()| {
+        let (dtau_dq, dtau_dv) = &mut self.dtau;
+        dtau_dq.fill(0.0);
+        dtau_dv.fill(0.0);
+        let r = self.input.torque(t, q, v, &mut tau).and_then(|()| {
+            self.input.torque_jacobians(t, q, v, dtau_dq, dtau_dv)?;
             self.reduced.forward_dynamics_derivatives(
                 &mut self.data,
                 &mut self.derivatives,
@@ -510,8 +507,8 @@ impl<U: TorqueInput> OdeSystem for ReducedSystem<U> {
             )
         });
         self.data.tau = tau;
-        out.map_err(EvalError::from_source)?;
-        write_state_jacobian(&self.derivatives, jac);
+        r.map_err(EvalError::from_source)?;
+        write_state_jacobian(&self.derivatives, &self.dtau, jac);
         Ok(())
     }
 }

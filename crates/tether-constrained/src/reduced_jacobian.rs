@@ -255,12 +255,20 @@ fn solve(m: &Matrix6<f64>, b: &Columns) -> Option<Columns> {
     m.lu().solve(b)
 }
 
-/// Writes `∂ẏ/∂y = [[0, I], [∂q̈/∂q, ∂q̈/∂q̇]]` of `y = (q, q̇)` from `d` into `jac` (12 × 12).
-pub(crate) fn write_state_jacobian(d: &ReducedDerivatives, mut jac: faer::MatMut<'_, f64>) {
+/// Writes `∂ẏ/∂y = [[0, I], [∂q̈/∂q + ∂q̈/∂τ ∂τ/∂q, ∂q̈/∂q̇ + ∂q̈/∂τ ∂τ/∂q̇]]` of `y = (q, q̇)`
+/// from `d` and the input's `(∂τ/∂q, ∂τ/∂q̇)` into `jac` (12 × 12).
+pub(crate) fn write_state_jacobian(
+    d: &ReducedDerivatives,
+    (dtau_dq, dtau_dv): &(nalgebra::DMatrix<f64>, nalgebra::DMatrix<f64>),
+    mut jac: faer::MatMut<'_, f64>,
+) {
+    let qdd_dtau = d.qdd_dtau();
     for i in 0..6 {
         for j in 0..12 {
+            let dtau = if j < 6 { dtau_dq } else { dtau_dv };
+            let through_input: f64 = (0..6).map(|k| qdd_dtau[(i, k)] * dtau[(k, j % 6)]).sum();
             jac[(i, j)] = if j == i + 6 { 1.0 } else { 0.0 };
-            jac[(i + 6, j)] = d.dqdd[(i, j)];
+            jac[(i + 6, j)] = d.dqdd[(i, j)] + through_input;
         }
     }
 }
