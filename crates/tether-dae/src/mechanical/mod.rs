@@ -48,7 +48,8 @@
 //!
 //! ## Limitations
 //! Iteration matrices and Jacobians of the formulations are left to finite differences for a
-//! system without derivative hooks (the descriptor model of `tether-constrained`, for one).
+//! system without derivative hooks (for the descriptor model of `tether-constrained`: under a
+//! torque input without derivatives, such as a closure).
 //! Dense outputs between projected steps satisfy the constraints only to the interpolation
 //! error. Rank-deficient (redundant) constraints are rejected, not handled.
 
