@@ -242,13 +242,9 @@ impl ConstraintStack {
     ) -> Result<&'d ConstraintData, ConstrainedError> {
         self.check_model(model)?;
         self.check_data(out)?;
-        check_len("q", model.nq(), q.len())?;
         check_len("v", self.nv, v.len())?;
-        forward_kinematics(model, data, q, Some(v), None)?;
+        self.placements(model, data, out, q, Some(v))?;
         let b = out.buffers_mut();
-        for (slot, &frame) in self.frames.iter().enumerate() {
-            b.placements[slot] = frame_placement(model, data, frame);
-        }
         for (slot, &frame) in self.frames.iter().enumerate() {
             frame_jacobian(
                 model,
@@ -273,12 +269,8 @@ impl ConstraintStack {
                 ReferenceFrame::LocalWorldAligned,
             )?;
         }
-        let mut row0 = 0;
-        for (c, &slot) in self.constraints.iter().zip(&self.constraint_frame) {
-            let dim = c.dim();
-            let rows = &mut b.rows[row0..row0 + dim];
-            c.evaluate(t, &b.placements[slot], &b.twists[slot], rows)?;
-            row0 += dim;
+        for (c, slot, rows) in self.constraint_rows() {
+            c.evaluate(t, &b.placements[slot], &b.twists[slot], &mut b.rows[rows])?;
         }
         for (i, row) in b.rows.iter().enumerate() {
             let slot = self.row_frame[i];
@@ -307,28 +299,54 @@ impl ConstraintStack {
         t: f64,
         q: &[f64],
     ) -> Result<&'d nalgebra::DVector<f64>, ConstrainedError> {
+        self.placements(model, data, out, q, None)?;
+        let b = out.buffers_mut();
+        // Φ and Φ_t do not depend on the twist: rows evaluated at rest.
+        let at_rest = nalgebra::Vector6::zeros();
+        for (c, slot, rows) in self.constraint_rows() {
+            c.evaluate(t, &b.placements[slot], &at_rest, &mut b.rows[rows.clone()])?;
+            for i in rows {
+                b.residual[i] = b.rows[i].residual;
+                b.time_derivative[i] = b.rows[i].time_derivative;
+            }
+        }
+        Ok(&b.residual)
+    }
+
+    /// Checks the model, the data and `q`, runs forward kinematics (with `v` if given) and
+    /// writes every frame's world placement into `out`.
+    fn placements(
+        &self,
+        model: &Model,
+        data: &mut Data,
+        out: &mut ConstraintData,
+        q: &[f64],
+        v: Option<&[f64]>,
+    ) -> Result<(), ConstrainedError> {
         self.check_model(model)?;
         self.check_data(out)?;
         check_len("q", model.nq(), q.len())?;
-        forward_kinematics(model, data, q, None, None)?;
+        forward_kinematics(model, data, q, v, None)?;
         let b = out.buffers_mut();
         for (slot, &frame) in self.frames.iter().enumerate() {
             b.placements[slot] = frame_placement(model, data, frame);
         }
-        // Φ and Φ_t do not depend on the twist: rows evaluated at rest.
-        let at_rest = nalgebra::Vector6::zeros();
+        Ok(())
+    }
+
+    /// Every constraint with its frame slot and its rows in the stack.
+    pub(crate) fn constraint_rows(
+        &self,
+    ) -> impl Iterator<Item = (&dyn HolonomicConstraint, usize, std::ops::Range<usize>)> + '_ {
         let mut row0 = 0;
-        for (c, &slot) in self.constraints.iter().zip(&self.constraint_frame) {
-            let dim = c.dim();
-            let rows = &mut b.rows[row0..row0 + dim];
-            c.evaluate(t, &b.placements[slot], &at_rest, rows)?;
-            for (i, row) in rows.iter().enumerate() {
-                b.residual[row0 + i] = row.residual;
-                b.time_derivative[row0 + i] = row.time_derivative;
-            }
-            row0 += dim;
-        }
-        Ok(&b.residual)
+        self.constraints
+            .iter()
+            .zip(&self.constraint_frame)
+            .map(move |(c, &slot)| {
+                let rows = row0..row0 + c.dim();
+                row0 = rows.end;
+                (c.as_ref(), slot, rows)
+            })
     }
 
     /// Checks that G in `data` has full row rank; returns the rank m.

@@ -70,16 +70,13 @@ impl ConstraintStack {
                 frame,
             )?;
         }
-        let mut row0 = 0;
-        for (c, &slot) in self.constraints.iter().zip(&self.constraint_frame) {
-            let dim = c.dim();
+        for (c, slot, rows) in self.constraint_rows() {
             c.evaluate_derivatives(
                 t,
                 &b.placements[slot],
                 &b.twists[slot],
-                &mut b.derivatives.rows[row0..row0 + dim],
+                &mut b.derivatives.rows[rows],
             )?;
-            row0 += dim;
         }
         Ok(())
     }
