@@ -101,6 +101,13 @@ fn tahboub1991_full_peg_in_hole_counts_at_table3_tolerances() {
     assert!(num(bdf, "f_evals") <= 100.0);
     assert_eq!(num(bdf, "fd_evals"), 0.0);
     assert_eq!(num(bdf, "jac_evals"), 4.0);
+    let bdf_fd = peg_row(rows, "reduced", "bdf_fd");
+    println!("reduced bdf_fd: {bdf_fd}");
+    assert_eq!(num(bdf_fd, "steps"), 73.0);
+    assert_eq!(num(bdf_fd, "f_evals"), 139.0);
+    assert_eq!(num(bdf_fd, "fd_evals"), 48.0);
+    // Same accuracy with the analytic Jacobian.
+    assert!(num(bdf, "max_err_q") <= 1.1 * num(bdf_fd, "max_err_q"));
     // The reduced model does not see the constraints: its drift is the integration error.
     let drift = num(bdf, "max_constraint_residual");
     assert!((3.0e-7..4.5e-7).contains(&drift), "drift {drift:e}");

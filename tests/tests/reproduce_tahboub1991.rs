@@ -97,10 +97,10 @@ fn tahboub1991_reduced_length_reproduction() {
     }
     assert!((num(&json, "insertion_depth_m") - 0.2).abs() < 1e-12);
 
-    // Rows: every task × method at Table 3's tolerances and at rtol 1e-5, and the two
+    // Rows: every task × method at Table 3's tolerances and at rtol 1e-5, and the four
     // finite-difference variants at Table 3's tolerances; none missing.
     let rows = json["rows"].as_array().expect("rows is an array");
-    assert_eq!(rows.len(), 2 * (6 * 2 + 2));
+    assert_eq!(rows.len(), 2 * (6 * 2 + 4));
     assert_eq!(rows.len(), outcome.table.rows.len());
     for r in rows {
         for key in ROW_KEYS {
@@ -121,14 +121,14 @@ fn tahboub1991_reduced_length_reproduction() {
             num(r, "max_err_fn")
         );
         let method = r["method"].as_str().unwrap();
-        // The descriptor model has derivative hooks: its matrices are analytic (no difference
-        // columns), unless the `_fd` variants hide the hooks.
+        // The descriptor model has derivative hooks and the reduced model a Jacobian: the
+        // matrices are analytic (no difference columns), unless the `_fd` variants hide them.
         match method {
-            "odassl" | "ggl" => assert!(
+            "odassl" | "ggl" | "baumgarte" | "bdf" => assert!(
                 num(r, "fd_evals") == 0.0 && num(r, "analytic_jacobian_evals") > 0.0,
                 "{label}: {r}"
             ),
-            "odassl_fd" | "ggl_fd" => assert!(
+            "odassl_fd" | "ggl_fd" | "baumgarte_fd" | "bdf_fd" => assert!(
                 num(r, "fd_evals") > 0.0 && num(r, "analytic_jacobian_evals") == 0.0,
                 "{label}: {r}"
             ),

@@ -25,10 +25,11 @@ use tether_constrained::{ConstraintData, ConstraintStack};
 use tether_dae::abm::{Abm, AbmOptions};
 use tether_dae::dopri5::{Dopri5, Dopri5Options};
 use tether_dae::mechanical::{Baumgarte, GglDae, Index1Ode, OverdeterminedMechanical};
-use tether_dae::problems::WithoutDerivatives;
+use tether_dae::problems::{WithoutDerivatives, WithoutJacobian};
 use tether_dae::{
     Bdf, BdfDae, BdfOptions, DaeError, DaeIntegrator, EvalError, MechanicalSystem, NoProjection,
-    Odassl, OdasslOptions, OdeIntegrator, Solution, SolveResult, SolverStats, StepProjection,
+    Odassl, OdasslOptions, OdeIntegrator, OdeSystem, Solution, SolveResult, SolverStats,
+    StepProjection,
 };
 use tether_rbd::{Data, Model};
 
@@ -63,6 +64,10 @@ pub enum Method {
     OdasslFiniteDifferences,
     /// [`Method::Ggl`] with the derivative hooks hidden: finite-difference matrices.
     GglFiniteDifferences,
+    /// [`Method::Baumgarte`] with the derivative hooks hidden: a finite-difference Jacobian.
+    BaumgarteFiniteDifferences,
+    /// [`Method::Bdf`] with the reduced model's Jacobian hidden: finite differences.
+    BdfFiniteDifferences,
 }
 
 impl Method {
@@ -78,9 +83,11 @@ impl Method {
 
     /// The formulations that form iteration matrices, run again at Table 3's tolerances with
     /// finite-difference matrices for comparison (not in the sweeps or the figures).
-    pub const FINITE_DIFFERENCES: [Method; 2] = [
+    pub const FINITE_DIFFERENCES: [Method; 4] = [
         Method::OdasslFiniteDifferences,
         Method::GglFiniteDifferences,
+        Method::BaumgarteFiniteDifferences,
+        Method::BdfFiniteDifferences,
     ];
 
     /// Identifier in `table3.json`.
@@ -88,6 +95,8 @@ impl Method {
         match self {
             Method::OdasslFiniteDifferences => "odassl_fd",
             Method::GglFiniteDifferences => "ggl_fd",
+            Method::BaumgarteFiniteDifferences => "baumgarte_fd",
+            Method::BdfFiniteDifferences => "bdf_fd",
             Method::Odassl => "odassl",
             Method::Ggl => "ggl",
             Method::Baumgarte => "baumgarte",
@@ -104,7 +113,8 @@ impl Method {
             | Method::Ggl
             | Method::Baumgarte
             | Method::OdasslFiniteDifferences
-            | Method::GglFiniteDifferences => "descriptor",
+            | Method::GglFiniteDifferences
+            | Method::BaumgarteFiniteDifferences => "descriptor",
             _ => "reduced",
         }
     }
@@ -121,6 +131,8 @@ impl Method {
             Method::Ggl => "GGL index 2 (q,v,λ,μ) + BDF-DAE (IDA-style)",
             Method::OdasslFiniteDifferences => "as odassl, finite-difference matrices",
             Method::GglFiniteDifferences => "as ggl, finite-difference matrices",
+            Method::BaumgarteFiniteDifferences => "as baumgarte, finite-difference Jacobian",
+            Method::BdfFiniteDifferences => "as bdf, finite-difference Jacobian",
             Method::Baumgarte => "index 1 + Baumgarte α=β=10/s + BDF",
             Method::Dopri5 => "ODE (q,q̇) + Dormand-Prince 5(4)",
             Method::Abm => "ODE (q,q̇) + Adams-Bashforth-Moulton",
@@ -276,7 +288,6 @@ fn build(
     tol: Tolerance,
     project_output: bool,
 ) -> Result<Solver, String> {
-    let t_out = setup.output_times();
     let e = |e: DaeError| e.to_string();
     Ok(match method {
         Method::Odassl => odassl(setup.descriptor()?, setup, tol, project_output)?,
@@ -288,51 +299,65 @@ fn build(
         )?,
         Method::Ggl => ggl(setup.descriptor()?, setup, tol)?,
         Method::GglFiniteDifferences => ggl(WithoutDerivatives(setup.descriptor()?), setup, tol)?,
-        Method::Baumgarte => {
-            let rate = BAUMGARTE_RATE;
-            let baumgarte = Baumgarte {
-                alpha: rate,
-                beta: rate,
-            };
-            let mut problem =
-                Index1Ode::with_baumgarte(setup.descriptor()?, baumgarte).map_err(e)?;
-            let y0 = setup.start_state(problem.system_mut().input_mut())?;
-            let mut solver = Bdf::new(bdf_options(tol, 12, false)).map_err(e)?;
-            Box::new(move |p| solver.solve_with_projection(&mut problem, 0.0, &y0, &t_out, p))
+        Method::Baumgarte => baumgarte(setup.descriptor()?, setup, tol)?,
+        Method::BaumgarteFiniteDifferences => {
+            baumgarte(WithoutDerivatives(setup.descriptor()?), setup, tol)?
         }
-        Method::Dopri5 | Method::Abm | Method::Bdf => {
-            let mut problem = setup.reduced()?;
-            let y0 = setup.start_state(problem.input_mut())?;
-            match method {
-                Method::Dopri5 => {
-                    let options = Dopri5Options {
-                        max_steps: MAX_STEPS,
-                        ..Dopri5Options::with_tolerances(tol.rtol, tol.atol)
-                    };
-                    let mut solver = Dopri5::new(options).map_err(e)?;
-                    Box::new(move |p| {
-                        solver.solve_with_projection(&mut problem, 0.0, &y0, &t_out, p)
-                    })
-                }
-                Method::Abm => {
-                    let options = AbmOptions {
-                        max_steps: MAX_STEPS,
-                        ..AbmOptions::with_tolerances(tol.rtol, tol.atol)
-                    };
-                    let mut solver = Abm::new(options).map_err(e)?;
-                    Box::new(move |p| {
-                        solver.solve_with_projection(&mut problem, 0.0, &y0, &t_out, p)
-                    })
-                }
-                _ => {
-                    let mut solver = Bdf::new(bdf_options(tol, 12, false)).map_err(e)?;
-                    Box::new(move |p| {
-                        solver.solve_with_projection(&mut problem, 0.0, &y0, &t_out, p)
-                    })
-                }
-            }
+        Method::Dopri5 => {
+            let options = Dopri5Options {
+                max_steps: MAX_STEPS,
+                ..Dopri5Options::with_tolerances(tol.rtol, tol.atol)
+            };
+            let solver = Dopri5::new(options).map_err(e)?;
+            ode_solver(setup.reduced()?, solver, setup)?
+        }
+        Method::Abm => {
+            let options = AbmOptions {
+                max_steps: MAX_STEPS,
+                ..AbmOptions::with_tolerances(tol.rtol, tol.atol)
+            };
+            let solver = Abm::new(options).map_err(e)?;
+            ode_solver(setup.reduced()?, solver, setup)?
+        }
+        Method::Bdf => {
+            let solver = Bdf::new(bdf_options(tol, 12, false)).map_err(e)?;
+            ode_solver(setup.reduced()?, solver, setup)?
+        }
+        Method::BdfFiniteDifferences => {
+            let solver = Bdf::new(bdf_options(tol, 12, false)).map_err(e)?;
+            ode_solver(WithoutJacobian(setup.reduced()?), solver, setup)?
         }
     })
+}
+
+/// The solver of the ODE `problem` (the reduced model or index 1 + Baumgarte) with `solver`,
+/// from the task's start.
+fn ode_solver<P, I>(mut problem: P, mut solver: I, setup: &TaskSetup) -> Result<Solver, String>
+where
+    P: OdeSystem + 'static,
+    I: OdeIntegrator<P> + 'static,
+{
+    let t_out = setup.output_times();
+    let y0 = setup.start_state(&mut setup.feed_forward()?)?;
+    Ok(Box::new(move |p| {
+        solver.solve_with_projection(&mut problem, 0.0, &y0, &t_out, p)
+    }))
+}
+
+/// Index 1 + Baumgarte (α = β = [`BAUMGARTE_RATE`]) of `system` with the BDF.
+fn baumgarte<S: MechanicalSystem + 'static>(
+    system: S,
+    setup: &TaskSetup,
+    tol: Tolerance,
+) -> Result<Solver, String> {
+    let e = |e: DaeError| e.to_string();
+    let baumgarte = Baumgarte {
+        alpha: BAUMGARTE_RATE,
+        beta: BAUMGARTE_RATE,
+    };
+    let problem = Index1Ode::with_baumgarte(system, baumgarte).map_err(e)?;
+    let solver = Bdf::new(bdf_options(tol, 12, false)).map_err(e)?;
+    ode_solver(problem, solver, setup)
 }
 
 /// The `odassl` solver of `system` (the task's descriptor system, its hooks possibly hidden).
