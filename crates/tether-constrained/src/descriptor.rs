@@ -291,7 +291,7 @@ impl DescriptorModel {
             .evaluate(&self.model, &mut data.rbd, &mut data.constraints, t, q, v)
     }
 
-    /// Evaluates the stack at `(t, q, 0)`.
+    /// Evaluates Φ, Φ_t and G (not γ) at `(t, q)` ([`ConstraintStack::evaluate_jacobian`]).
     fn evaluate_positions(
         &self,
         data: &mut DescriptorData,
@@ -299,13 +299,10 @@ impl DescriptorModel {
         q: &[f64],
     ) -> Result<(), ConstrainedError> {
         let DescriptorData {
-            rbd,
-            constraints,
-            zero_v,
-            ..
+            rbd, constraints, ..
         } = data;
         self.stack
-            .evaluate(&self.model, rbd, constraints, t, q, zero_v.as_slice())?;
+            .evaluate_jacobian(&self.model, rbd, constraints, t, q)?;
         Ok(())
     }
 
@@ -652,7 +649,7 @@ impl<U: TorqueInput> DescriptorSystem<U> {
             .evaluate_constraints(&mut self.data, t, q, v)
     }
 
-    /// The constraint data at `(t, q, 0)`, evaluated unless the data hold them already.
+    /// Φ, Φ_t and G at `(t, q)`, evaluated unless the data hold them already.
     fn positions(&mut self, t: f64, q: &[f64]) -> Result<&ConstraintData, EvalError> {
         if !self.positions_at.holds(t, q) {
             self.positions_at.valid = false;

@@ -243,7 +243,39 @@ impl ConstraintStack {
         self.check_model(model)?;
         self.check_data(out)?;
         check_len("v", self.nv, v.len())?;
-        self.placements(model, data, out, q, Some(v))?;
+        self.evaluate_at(model, data, out, t, q, Some(v))?;
+        Ok(out)
+    }
+
+    /// Evaluates Φ, Φ_t and G at `(t, q)` into `out` and returns it: as [`Self::evaluate`]
+    /// without the velocity-level quantities (no twist, no bias; γ is left as it is, the rows
+    /// are evaluated at rest).
+    ///
+    /// # Errors
+    /// As [`Self::evaluate`].
+    pub fn evaluate_jacobian<'d>(
+        &self,
+        model: &Model,
+        data: &mut Data,
+        out: &'d mut ConstraintData,
+        t: f64,
+        q: &[f64],
+    ) -> Result<&'d ConstraintData, ConstrainedError> {
+        self.evaluate_at(model, data, out, t, q, None)?;
+        Ok(out)
+    }
+
+    /// [`Self::evaluate`] with `Some(v)`, [`Self::evaluate_jacobian`] with `None`.
+    fn evaluate_at(
+        &self,
+        model: &Model,
+        data: &mut Data,
+        out: &mut ConstraintData,
+        t: f64,
+        q: &[f64],
+        v: Option<&[f64]>,
+    ) -> Result<(), ConstrainedError> {
+        self.placements(model, data, out, q, v)?;
         let b = out.buffers_mut();
         for (slot, &frame) in self.frames.iter().enumerate() {
             frame_jacobian(
@@ -254,6 +286,10 @@ impl ConstraintStack {
                 ReferenceFrame::LocalWorldAligned,
                 &mut b.jacobians[slot],
             )?;
+            let Some(v) = v else {
+                b.twists[slot].fill(0.0);
+                continue;
+            };
             let jac = &b.jacobians[slot];
             let twist = &mut b.twists[slot];
             for k in 0..6 {
@@ -276,13 +312,15 @@ impl ConstraintStack {
             let slot = self.row_frame[i];
             b.residual[i] = row.residual;
             b.time_derivative[i] = row.time_derivative;
-            b.gamma[i] = -row.gradient.dot(&b.biases[slot]) - row.drift;
+            if v.is_some() {
+                b.gamma[i] = -row.gradient.dot(&b.biases[slot]) - row.drift;
+            }
             let jac = &b.jacobians[slot];
             for j in 0..self.nv {
                 b.jacobian[(i, j)] = row.gradient.dot(&jac.column(j));
             }
         }
-        Ok(out)
+        Ok(())
     }
 
     /// Evaluates Φ and Φ_t only at `(t, q)` into `out` and returns Φ: forward kinematics
@@ -549,7 +587,7 @@ pub(crate) mod tests {
     }
 
     #[test]
-    fn residual_only_evaluation_matches_the_full_one() {
+    fn residual_and_jacobian_evaluations_match_the_full_one() {
         let model = puma();
         let mut stack = ConstraintStack::new(&model);
         stack.extend(&model, every_family()).unwrap();
@@ -566,6 +604,12 @@ pub(crate) mod tests {
             .unwrap();
         assert_eq!(phi, expected.residual());
         assert_eq!(only.time_derivative(), expected.time_derivative());
+        let positions = stack
+            .evaluate_jacobian(&model, &mut data, &mut only, 0.3, &q)
+            .unwrap();
+        assert_eq!(positions.residual(), expected.residual());
+        assert_eq!(positions.time_derivative(), expected.time_derivative());
+        assert_eq!(positions.jacobian(), expected.jacobian());
     }
 
     #[test]
