@@ -22,6 +22,12 @@
 //! description with its own data and a torque input and is the `MechanicalSystem` the
 //! integrators run ([`DescriptorModel::system`]).
 //!
+//! Derivative hooks (`descriptor/derivatives.rs`, docs/theory/constraint-derivatives.md): every
+//! optional derivative of `MechanicalSystem`, from `tether_rbd::rnea_derivatives`, the stack's
+//! derivative methods and [`TorqueInput::torque_jacobians`]; present
+//! (`MechanicalSystem::has_derivatives`) when the torque input and every constraint provide
+//! theirs.
+//!
 //! Scope: the model must have `nq = nv` (no free-flyer quaternion), as `MechanicalSystem`
 //! requires. The `MechanicalSystem` callbacks allocate nothing; the inverse-dynamics helpers
 //! allocate small matrices (set-up and trajectory work, not integrator loops).
@@ -34,9 +40,11 @@ use tether_dae::{EvalError, EvalResult, MechanicalSystem};
 use tether_rbd::{crba, gravity_torques, nonlinear_effects, Data, FrameId, Model};
 
 use crate::stack::check_len;
+
+mod derivatives;
 use crate::{ConstrainedError, ConstraintData, ConstraintStack, TaskFrame};
 
-/// A joint-torque input `τ(t, q, v)`.
+/// A joint-torque input `τ(t, q, v)`, optionally with its derivatives `∂τ/∂q`, `∂τ/∂v`.
 pub trait TorqueInput {
     /// Writes `τ(t, q, v)` (nv) into `tau`.
     ///
@@ -49,6 +57,42 @@ pub trait TorqueInput {
         v: &[f64],
         tau: &mut [f64],
     ) -> Result<(), ConstrainedError>;
+
+    /// Whether τ depends on t alone (default `false`). Such an input has zero derivatives
+    /// without implementing [`Self::torque_jacobians`].
+    fn is_state_independent(&self) -> bool {
+        false
+    }
+
+    /// Whether [`Self::torque_jacobians`] is implemented (default: [`Self::is_state_independent`];
+    /// without it a [`DescriptorSystem`] under this input has no derivative hooks, so the
+    /// integrators use finite differences).
+    fn has_derivatives(&self) -> bool {
+        self.is_state_independent()
+    }
+
+    /// Writes `∂τ/∂q` into `dtau_dq` and `∂τ/∂v` into `dtau_dv` (nv × nv each, zeroed by the
+    /// caller, so an input writes its non-zero entries only). The default writes nothing for a
+    /// state-independent input.
+    ///
+    /// # Errors
+    /// [`ConstrainedError::DerivativesNotProvided`] (the default for an input that depends on
+    /// the state); whatever the input reports.
+    fn torque_jacobians(
+        &mut self,
+        _t: f64,
+        _q: &[f64],
+        _v: &[f64],
+        _dtau_dq: &mut DMatrix<f64>,
+        _dtau_dv: &mut DMatrix<f64>,
+    ) -> Result<(), ConstrainedError> {
+        if self.is_state_independent() {
+            return Ok(());
+        }
+        Err(ConstrainedError::DerivativesNotProvided {
+            what: "the torque input".to_string(),
+        })
+    }
 }
 
 impl<F> TorqueInput for F
@@ -95,6 +139,11 @@ impl TorqueInput for HeldTorque {
     ) -> Result<(), ConstrainedError> {
         tau.copy_from_slice(self.tau.as_slice());
         Ok(())
+    }
+
+    /// A held torque does not depend on `(q, v)`: both derivatives are zero.
+    fn is_state_independent(&self) -> bool {
+        true
     }
 }
 
@@ -144,6 +193,8 @@ pub struct DescriptorData {
     constraints: ConstraintData,
     tau: DVector<f64>,
     zero_v: DVector<f64>,
+    dtau_dq: DMatrix<f64>,
+    dtau_dv: DMatrix<f64>,
 }
 
 impl DescriptorData {
@@ -155,6 +206,8 @@ impl DescriptorData {
             constraints: descriptor.stack.data(),
             tau: DVector::zeros(nv),
             zero_v: DVector::zeros(nv),
+            dtau_dq: DMatrix::zeros(nv, nv),
+            dtau_dv: DMatrix::zeros(nv, nv),
         }
     }
 
@@ -219,6 +272,7 @@ impl DescriptorModel {
             descriptor: self.clone(),
             data: self.data(),
             input,
+            positions_at: PositionsAt::new(self.model.nq()),
         }
     }
 
@@ -237,7 +291,7 @@ impl DescriptorModel {
             .evaluate(&self.model, &mut data.rbd, &mut data.constraints, t, q, v)
     }
 
-    /// Evaluates the stack at `(t, q, 0)`.
+    /// Evaluates Φ, Φ_t and G (not γ) at `(t, q)` ([`ConstraintStack::evaluate_jacobian`]).
     fn evaluate_positions(
         &self,
         data: &mut DescriptorData,
@@ -245,13 +299,10 @@ impl DescriptorModel {
         q: &[f64],
     ) -> Result<(), ConstrainedError> {
         let DescriptorData {
-            rbd,
-            constraints,
-            zero_v,
-            ..
+            rbd, constraints, ..
         } = data;
         self.stack
-            .evaluate(&self.model, rbd, constraints, t, q, zero_v.as_slice())?;
+            .evaluate_jacobian(&self.model, rbd, constraints, t, q)?;
         Ok(())
     }
 
@@ -487,6 +538,45 @@ pub struct DescriptorSystem<U> {
     descriptor: DescriptorModel,
     data: DescriptorData,
     input: U,
+    /// The point `(t, q)` at which `data.constraints` holds Φ, Φ_t and G from a full
+    /// evaluation, if it does: `constraint_jacobian` and `constraint_time_derivative` at the
+    /// same point (a projection's residual evaluation calls both) reuse it.
+    positions_at: PositionsAt,
+}
+
+/// The point of the last full constraint evaluation at rest (see [`DescriptorSystem`]).
+#[derive(Debug, Clone)]
+struct PositionsAt {
+    valid: bool,
+    t: f64,
+    q: Vec<f64>,
+}
+
+impl PositionsAt {
+    fn new(nq: usize) -> Self {
+        Self {
+            valid: false,
+            t: 0.0,
+            q: vec![0.0; nq],
+        }
+    }
+
+    /// Whether the data hold the evaluation at `(t, q)` (bitwise equal).
+    fn holds(&self, t: f64, q: &[f64]) -> bool {
+        self.valid
+            && self.t.to_bits() == t.to_bits()
+            && self
+                .q
+                .iter()
+                .zip(q)
+                .all(|(a, b)| a.to_bits() == b.to_bits())
+    }
+
+    fn set(&mut self, t: f64, q: &[f64]) {
+        self.valid = true;
+        self.t = t;
+        self.q.copy_from_slice(q);
+    }
 }
 
 impl<U> std::fmt::Debug for DescriptorSystem<U> {
@@ -508,6 +598,7 @@ impl<U: TorqueInput> DescriptorSystem<U> {
     }
     /// The buffers, to call the [`DescriptorModel`] methods with.
     pub fn data_mut(&mut self) -> &mut DescriptorData {
+        self.positions_at.valid = false;
         &mut self.data
     }
     /// The torque input.
@@ -521,6 +612,7 @@ impl<U: TorqueInput> DescriptorSystem<U> {
     /// The description, the buffers and the input at once (to call the [`DescriptorModel`]
     /// methods on this system's data).
     pub fn parts_mut(&mut self) -> (&DescriptorModel, &mut DescriptorData, &mut U) {
+        self.positions_at.valid = false;
         (&self.descriptor, &mut self.data, &mut self.input)
     }
     /// The torque input, consuming the system.
@@ -537,6 +629,7 @@ impl<U: TorqueInput> DescriptorSystem<U> {
         q: &[f64],
         v: &[f64],
     ) -> Result<(DVector<f64>, DVector<f64>), ConstrainedError> {
+        self.positions_at.valid = false;
         self.descriptor
             .forward_dynamics(&mut self.data, &mut self.input, t, q, v)
     }
@@ -551,15 +644,20 @@ impl<U: TorqueInput> DescriptorSystem<U> {
         q: &[f64],
         v: &[f64],
     ) -> Result<&ConstraintData, ConstrainedError> {
+        self.positions_at.valid = false;
         self.descriptor
             .evaluate_constraints(&mut self.data, t, q, v)
     }
 
-    /// The constraint data at `(t, q, 0)`.
+    /// Φ, Φ_t and G at `(t, q)`, evaluated unless the data hold them already.
     fn positions(&mut self, t: f64, q: &[f64]) -> Result<&ConstraintData, EvalError> {
-        self.descriptor
-            .evaluate_positions(&mut self.data, t, q)
-            .map_err(eval_err)?;
+        if !self.positions_at.holds(t, q) {
+            self.positions_at.valid = false;
+            self.descriptor
+                .evaluate_positions(&mut self.data, t, q)
+                .map_err(eval_err)?;
+            self.positions_at.set(t, q);
+        }
         Ok(&self.data.constraints)
     }
 }
@@ -573,14 +671,10 @@ impl<U: TorqueInput> MechanicalSystem for DescriptorSystem<U> {
         self.descriptor.stack.dim()
     }
 
-    fn mass_matrix(&mut self, _t: f64, q: &[f64], mut mass: MatMut<'_, f64>) -> EvalResult {
+    fn mass_matrix(&mut self, _t: f64, q: &[f64], mass: MatMut<'_, f64>) -> EvalResult {
         let m =
             crba(&self.descriptor.model, &mut self.data.rbd, q).map_err(|e| eval_err(e.into()))?;
-        for j in 0..m.ncols() {
-            for i in 0..m.nrows() {
-                mass[(i, j)] = m[(i, j)];
-            }
-        }
+        copy_into(m, mass);
         Ok(())
     }
 
@@ -606,17 +700,24 @@ impl<U: TorqueInput> MechanicalSystem for DescriptorSystem<U> {
     }
 
     fn constraint(&mut self, t: f64, q: &[f64], phi: &mut [f64]) -> EvalResult {
-        phi.copy_from_slice(self.positions(t, q)?.residual().as_slice());
+        // Φ and Φ_t at the point the data hold keep them consistent; elsewhere G goes stale.
+        if !self.positions_at.holds(t, q) {
+            self.positions_at.valid = false;
+        }
+        let DescriptorData {
+            rbd, constraints, ..
+        } = &mut self.data;
+        let d = &self.descriptor;
+        let residual = d
+            .stack
+            .evaluate_residual(&d.model, rbd, constraints, t, q)
+            .map_err(eval_err)?;
+        phi.copy_from_slice(residual.as_slice());
         Ok(())
     }
 
-    fn constraint_jacobian(&mut self, t: f64, q: &[f64], mut g: MatMut<'_, f64>) -> EvalResult {
-        let jac = self.positions(t, q)?.jacobian();
-        for j in 0..jac.ncols() {
-            for i in 0..jac.nrows() {
-                g[(i, j)] = jac[(i, j)];
-            }
-        }
+    fn constraint_jacobian(&mut self, t: f64, q: &[f64], g: MatMut<'_, f64>) -> EvalResult {
+        copy_into(self.positions(t, q)?.jacobian(), g);
         Ok(())
     }
 
@@ -626,12 +727,106 @@ impl<U: TorqueInput> MechanicalSystem for DescriptorSystem<U> {
     }
 
     fn gamma(&mut self, t: f64, q: &[f64], v: &[f64], gamma: &mut [f64]) -> EvalResult {
+        self.positions_at.valid = false;
         let c = self
             .descriptor
             .evaluate_constraints(&mut self.data, t, q, v)
             .map_err(eval_err)?;
         gamma.copy_from_slice(c.gamma().as_slice());
+        // A full evaluation: Φ, Φ_t and G at (t, q) do not depend on v.
+        self.positions_at.set(t, q);
         Ok(())
+    }
+
+    fn has_derivatives(&self) -> bool {
+        self.input.has_derivatives() && self.descriptor.stack.has_derivatives()
+    }
+
+    fn forces_jacobians(
+        &mut self,
+        t: f64,
+        q: &[f64],
+        v: &[f64],
+        df_dq: MatMut<'_, f64>,
+        df_dv: MatMut<'_, f64>,
+    ) -> EvalResult {
+        self.forces_derivatives(t, q, v, df_dq, df_dv)
+            .map_err(eval_err)
+    }
+
+    fn mass_matrix_product_derivative(
+        &mut self,
+        _t: f64,
+        q: &[f64],
+        w: &[f64],
+        out: MatMut<'_, f64>,
+    ) -> EvalResult {
+        self.mass_product_derivative(q, w, out).map_err(eval_err)
+    }
+
+    fn constraint_jacobian_product_derivative(
+        &mut self,
+        t: f64,
+        q: &[f64],
+        w: &[f64],
+        out: MatMut<'_, f64>,
+    ) -> EvalResult {
+        let c = self.with_stack((t, q), |s, model, rbd, c, _| {
+            s.jacobian_product_derivative(model, rbd, c, t, q, w)
+        })?;
+        copy_into(c.jacobian_product_dq(), out);
+        Ok(())
+    }
+
+    fn constraint_jacobian_transpose_product_derivative(
+        &mut self,
+        t: f64,
+        q: &[f64],
+        mu: &[f64],
+        out: MatMut<'_, f64>,
+    ) -> EvalResult {
+        let c = self.with_stack((t, q), |s, model, rbd, c, _| {
+            s.jacobian_transpose_product_derivative(model, rbd, c, t, q, mu)
+        })?;
+        copy_into(c.jacobian_transpose_product_dq(), out);
+        Ok(())
+    }
+
+    fn gamma_jacobians(
+        &mut self,
+        t: f64,
+        q: &[f64],
+        v: &[f64],
+        dgamma_dq: MatMut<'_, f64>,
+        dgamma_dv: MatMut<'_, f64>,
+    ) -> EvalResult {
+        let c = self.constraint_derivatives(t, q, Some(v))?;
+        copy_into(c.gamma_dq(), dgamma_dq);
+        copy_into(c.gamma_dv(), dgamma_dv);
+        Ok(())
+    }
+
+    fn constraint_time_derivative_jacobian(
+        &mut self,
+        t: f64,
+        q: &[f64],
+        out: MatMut<'_, f64>,
+    ) -> EvalResult {
+        copy_into(
+            self.constraint_derivatives(t, q, None)?
+                .time_derivative_dq(),
+            out,
+        );
+        Ok(())
+    }
+}
+
+/// Copies `src` into `dst` (same shape).
+fn copy_into(src: &DMatrix<f64>, mut dst: MatMut<'_, f64>) {
+    for j in 0..src.ncols() {
+        for i in 0..src.nrows() {
+            dst[(i, j)] = src[(i, j)];
+        }
     }
 }
 
@@ -682,6 +877,57 @@ mod tests {
             assert!((a2 - &a).amax() < 1e-9, "velocity_terms {velocity_terms}");
             assert!((l2 - &lambda).amax() < 1e-9);
         }
+    }
+
+    #[test]
+    fn constraint_callbacks_reuse_only_the_point_they_evaluated() {
+        let (dm, _, _) = peg_model(DescriptorOptions::default());
+        let (q1, v, _) = generic_state();
+        let q2: Vec<f64> = q1.iter().map(|x| x + 0.05).collect();
+        let mut system = dm.system(HeldTorque::new(DVector::zeros(6)));
+        let fresh = |q: &[f64]| {
+            let mut data = dm.data();
+            dm.evaluate_constraints(&mut data, 0.0, q, &v)
+                .unwrap()
+                .jacobian()
+                .clone()
+        };
+        let mut g = faer::Mat::<f64>::zeros(4, 6);
+        let as_dmatrix = |g: &faer::Mat<f64>| DMatrix::from_fn(4, 6, |i, j| g[(i, j)]);
+        let mut phi = [0.0; 4];
+        system.constraint_jacobian(0.0, &q1, g.as_mut()).unwrap();
+        system.constraint(0.0, &q2, &mut phi).unwrap();
+        system.constraint_jacobian(0.0, &q2, g.as_mut()).unwrap();
+        assert_eq!(as_dmatrix(&g), fresh(&q2));
+        system.gamma(0.0, &q1, &v, &mut phi).unwrap();
+        system.constraint_jacobian(0.0, &q1, g.as_mut()).unwrap();
+        assert_eq!(as_dmatrix(&g), fresh(&q1));
+        // The derivative hooks evaluate the stack too.
+        let (mut a, mut b) = (faer::Mat::<f64>::zeros(4, 6), faer::Mat::<f64>::zeros(4, 6));
+        let mut nn = faer::Mat::<f64>::zeros(6, 6);
+        system.constraint_jacobian(0.0, &q1, g.as_mut()).unwrap();
+        system
+            .constraint_jacobian_product_derivative(0.0, &q2, &v, a.as_mut())
+            .unwrap();
+        system.constraint_jacobian(0.0, &q1, g.as_mut()).unwrap();
+        assert_eq!(as_dmatrix(&g), fresh(&q1));
+        system
+            .constraint_jacobian_transpose_product_derivative(0.0, &q2, &phi, nn.as_mut())
+            .unwrap();
+        system.constraint_jacobian(0.0, &q1, g.as_mut()).unwrap();
+        assert_eq!(as_dmatrix(&g), fresh(&q1));
+        system
+            .gamma_jacobians(0.0, &q2, &v, a.as_mut(), b.as_mut())
+            .unwrap();
+        system.constraint_jacobian(0.0, &q1, g.as_mut()).unwrap();
+        assert_eq!(as_dmatrix(&g), fresh(&q1));
+        system.constraint_jacobian(0.5, &q1, g.as_mut()).unwrap();
+        system.constraint(0.0, &q2, &mut phi).unwrap();
+        let mut expected = [0.0; 4];
+        dm.system(HeldTorque::new(DVector::zeros(6)))
+            .constraint(0.0, &q2, &mut expected)
+            .unwrap();
+        assert_eq!(phi, expected);
     }
 
     #[test]

@@ -23,14 +23,21 @@
 //! [`ConstraintStack::evaluate`] fills and returns. One stack serves any number of data values
 //! (threads) at once.
 //!
-//! Allocation: [`ConstraintStack::evaluate`] allocates nothing; the rank check allocates (it is
-//! meant for set-up and diagnosis).
+//! Derivatives (`stack/derivatives.rs`): [`ConstraintStack::evaluate_derivatives`] (`∂γ/∂q`,
+//! `∂γ/∂q̇`, `∂Φ_t/∂q`), [`ConstraintStack::jacobian_product_derivative`] (`∂(G w)/∂q`) and
+//! [`ConstraintStack::jacobian_transpose_product_derivative`] (`∂(Gᵀ μ)/∂q`), from
+//! `tether_rbd::frame_kinematics_derivatives` and the constraints' [`crate::RowDerivatives`].
+//!
+//! Allocation: [`ConstraintStack::evaluate`] and the derivative methods allocate nothing; the
+//! rank check allocates (it is meant for set-up and diagnosis).
 
 use nalgebra::DMatrix;
 use tether_rbd::{
     forward_kinematics, frame_classical_acceleration, frame_jacobian, frame_placement, Data,
-    FrameId, Model, ReferenceFrame,
+    FrameDerivatives, FrameId, Model, ReferenceFrame,
 };
+
+mod derivatives;
 
 use crate::constraint::HolonomicConstraint;
 use crate::constraint_data::ConstraintData;
@@ -62,6 +69,7 @@ pub struct ConstraintStack {
     frames: Vec<FrameId>,
     row_names: Vec<String>,
     row_frame: Vec<usize>,
+    frame_derivatives: FrameDerivatives,
 }
 
 impl ConstraintStack {
@@ -76,6 +84,7 @@ impl ConstraintStack {
             frames: Vec::new(),
             row_names: Vec::new(),
             row_frame: Vec::new(),
+            frame_derivatives: FrameDerivatives::new(model),
         }
     }
 
@@ -145,6 +154,12 @@ impl ConstraintStack {
     /// The distinct frames the constraints act on, in slot order.
     pub fn frames(&self) -> &[FrameId] {
         &self.frames
+    }
+
+    /// Zeroed frame-derivative buffers for the stack's model (cloned once per frame slot into
+    /// a [`ConstraintData`]).
+    pub(crate) fn frame_derivatives_template(&self) -> &FrameDerivatives {
+        &self.frame_derivatives
     }
 
     /// The frame slot of every row, in order.
@@ -227,13 +242,41 @@ impl ConstraintStack {
     ) -> Result<&'d ConstraintData, ConstrainedError> {
         self.check_model(model)?;
         self.check_data(out)?;
-        check_len("q", model.nq(), q.len())?;
         check_len("v", self.nv, v.len())?;
-        forward_kinematics(model, data, q, Some(v), None)?;
+        self.evaluate_at(model, data, out, t, q, Some(v))?;
+        Ok(out)
+    }
+
+    /// Evaluates Φ, Φ_t and G at `(t, q)` into `out` and returns it: as [`Self::evaluate`]
+    /// without the velocity-level quantities (no twist, no bias; γ is left as it is, the rows
+    /// are evaluated at rest).
+    ///
+    /// # Errors
+    /// As [`Self::evaluate`].
+    pub fn evaluate_jacobian<'d>(
+        &self,
+        model: &Model,
+        data: &mut Data,
+        out: &'d mut ConstraintData,
+        t: f64,
+        q: &[f64],
+    ) -> Result<&'d ConstraintData, ConstrainedError> {
+        self.evaluate_at(model, data, out, t, q, None)?;
+        Ok(out)
+    }
+
+    /// [`Self::evaluate`] with `Some(v)`, [`Self::evaluate_jacobian`] with `None`.
+    fn evaluate_at(
+        &self,
+        model: &Model,
+        data: &mut Data,
+        out: &mut ConstraintData,
+        t: f64,
+        q: &[f64],
+        v: Option<&[f64]>,
+    ) -> Result<(), ConstrainedError> {
+        self.placements(model, data, out, q, v)?;
         let b = out.buffers_mut();
-        for (slot, &frame) in self.frames.iter().enumerate() {
-            b.placements[slot] = frame_placement(model, data, frame);
-        }
         for (slot, &frame) in self.frames.iter().enumerate() {
             frame_jacobian(
                 model,
@@ -243,6 +286,10 @@ impl ConstraintStack {
                 ReferenceFrame::LocalWorldAligned,
                 &mut b.jacobians[slot],
             )?;
+            let Some(v) = v else {
+                b.twists[slot].fill(0.0);
+                continue;
+            };
             let jac = &b.jacobians[slot];
             let twist = &mut b.twists[slot];
             for k in 0..6 {
@@ -258,24 +305,86 @@ impl ConstraintStack {
                 ReferenceFrame::LocalWorldAligned,
             )?;
         }
-        let mut row0 = 0;
-        for (c, &slot) in self.constraints.iter().zip(&self.constraint_frame) {
-            let dim = c.dim();
-            let rows = &mut b.rows[row0..row0 + dim];
-            c.evaluate(t, &b.placements[slot], &b.twists[slot], rows)?;
-            row0 += dim;
+        for (c, slot, rows) in self.constraint_rows() {
+            c.evaluate(t, &b.placements[slot], &b.twists[slot], &mut b.rows[rows])?;
         }
         for (i, row) in b.rows.iter().enumerate() {
             let slot = self.row_frame[i];
             b.residual[i] = row.residual;
             b.time_derivative[i] = row.time_derivative;
-            b.gamma[i] = -row.gradient.dot(&b.biases[slot]) - row.drift;
+            if v.is_some() {
+                b.gamma[i] = -row.gradient.dot(&b.biases[slot]) - row.drift;
+            }
             let jac = &b.jacobians[slot];
             for j in 0..self.nv {
                 b.jacobian[(i, j)] = row.gradient.dot(&jac.column(j));
             }
         }
-        Ok(out)
+        Ok(())
+    }
+
+    /// Evaluates Φ and Φ_t only at `(t, q)` into `out` and returns Φ: forward kinematics
+    /// without velocities and the frames' placements, no Jacobian and no bias — the evaluation
+    /// of a projection's residual. The other quantities of `out` (G, γ) are left as they are.
+    ///
+    /// # Errors
+    /// As [`ConstraintStack::evaluate`].
+    pub fn evaluate_residual<'d>(
+        &self,
+        model: &Model,
+        data: &mut Data,
+        out: &'d mut ConstraintData,
+        t: f64,
+        q: &[f64],
+    ) -> Result<&'d nalgebra::DVector<f64>, ConstrainedError> {
+        self.placements(model, data, out, q, None)?;
+        let b = out.buffers_mut();
+        // Φ and Φ_t do not depend on the twist: rows evaluated at rest.
+        let at_rest = nalgebra::Vector6::zeros();
+        for (c, slot, rows) in self.constraint_rows() {
+            c.evaluate(t, &b.placements[slot], &at_rest, &mut b.rows[rows.clone()])?;
+            for i in rows {
+                b.residual[i] = b.rows[i].residual;
+                b.time_derivative[i] = b.rows[i].time_derivative;
+            }
+        }
+        Ok(&b.residual)
+    }
+
+    /// Checks the model, the data and `q`, runs forward kinematics (with `v` if given) and
+    /// writes every frame's world placement into `out`.
+    fn placements(
+        &self,
+        model: &Model,
+        data: &mut Data,
+        out: &mut ConstraintData,
+        q: &[f64],
+        v: Option<&[f64]>,
+    ) -> Result<(), ConstrainedError> {
+        self.check_model(model)?;
+        self.check_data(out)?;
+        check_len("q", model.nq(), q.len())?;
+        forward_kinematics(model, data, q, v, None)?;
+        let b = out.buffers_mut();
+        for (slot, &frame) in self.frames.iter().enumerate() {
+            b.placements[slot] = frame_placement(model, data, frame);
+        }
+        Ok(())
+    }
+
+    /// Every constraint with its frame slot and its rows in the stack.
+    pub(crate) fn constraint_rows(
+        &self,
+    ) -> impl Iterator<Item = (&dyn HolonomicConstraint, usize, std::ops::Range<usize>)> + '_ {
+        let mut row0 = 0;
+        self.constraints
+            .iter()
+            .zip(&self.constraint_frame)
+            .map(move |(c, &slot)| {
+                let rows = row0..row0 + c.dim();
+                row0 = rows.end;
+                (c.as_ref(), slot, rows)
+            })
     }
 
     /// Checks that G in `data` has full row rank; returns the rank m.
@@ -362,7 +471,7 @@ pub(crate) fn check_len(
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::constraints::{
         helix_machining, peg_in_hole, AxisComponent, HelixGroove, PointOnCircle, PointOnCylinder,
@@ -372,7 +481,7 @@ mod tests {
     use nalgebra::{DVector, Isometry3, Translation3, UnitQuaternion, Vector3};
 
     /// Every family once, with parameters that put the PUMA's tool near (not on) each.
-    fn every_family() -> Vec<Box<dyn HolonomicConstraint>> {
+    pub(super) fn every_family() -> Vec<Box<dyn HolonomicConstraint>> {
         let axis = Isometry3::from_parts(
             Translation3::new(0.05, -0.02, 0.1),
             UnitQuaternion::from_euler_angles(0.2, -0.1, 0.4),
@@ -475,6 +584,32 @@ mod tests {
         println!("G error {eg:e}, gamma error {egamma:e}");
         assert!(eg < 1e-7, "G error {eg:e}");
         assert!(egamma < 1e-5, "gamma error {egamma:e}");
+    }
+
+    #[test]
+    fn residual_and_jacobian_evaluations_match_the_full_one() {
+        let model = puma();
+        let mut stack = ConstraintStack::new(&model);
+        stack.extend(&model, every_family()).unwrap();
+        let (q, v, _) = generic_state();
+        let mut data = Data::new(&model);
+        let mut full = stack.data();
+        let expected = stack
+            .evaluate(&model, &mut data, &mut full, 0.3, &q, &v)
+            .unwrap()
+            .clone();
+        let mut only = stack.data();
+        let phi = stack
+            .evaluate_residual(&model, &mut data, &mut only, 0.3, &q)
+            .unwrap();
+        assert_eq!(phi, expected.residual());
+        assert_eq!(only.time_derivative(), expected.time_derivative());
+        let positions = stack
+            .evaluate_jacobian(&model, &mut data, &mut only, 0.3, &q)
+            .unwrap();
+        assert_eq!(positions.residual(), expected.residual());
+        assert_eq!(positions.time_derivative(), expected.time_derivative());
+        assert_eq!(positions.jacobian(), expected.jacobian());
     }
 
     #[test]
