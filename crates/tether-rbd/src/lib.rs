@@ -30,7 +30,7 @@
 //!   [`joint_torque_regressor`], [`slotine_li_regressor`], [`kinetic_energy`],
 //!   [`potential_energy`], [`center_of_mass`], and the derivatives of the dynamics
 //!   [`rnea_derivatives`] (`∂τ/∂q`, `∂τ/∂q̇`, `∂τ/∂q̈ = M`) and [`aba_derivatives`] (`∂q̈/∂q`,
-//!   `∂q̈/∂q̇`, `∂q̈/∂τ = M⁻¹`).
+//!   `∂q̈/∂q̇`, `∂q̈/∂τ = M⁻¹`), and of a frame's kinematics [`frame_kinematics_derivatives`].
 //!
 //! ## Limitations
 //! - Trees only (no kinematic loops: close them with `tether-constrained`).
@@ -39,9 +39,10 @@
 //! - Models with mimic joints use CRBA + Cholesky for forward dynamics instead of ABA (and for
 //!   `M⁻¹` in [`aba_derivatives`]); their derivatives are checked against finite differences
 //!   only (Pinocchio 4.1 does not differentiate mimic joints).
-//! - Derivatives: of RNEA and ABA only (no derivatives of frame velocities, accelerations or
-//!   Jacobians, no second derivatives); external forces in [`rnea_derivatives_with_external_forces`]
-//!   only.
+//! - Derivatives: of RNEA, ABA and a frame's twist and classical acceleration
+//!   ([`frame_kinematics_derivatives`], with `∂(Jᵀ W)/∂q`); no second derivatives of the
+//!   dynamics, no derivatives of frame placements in other reference frames; external forces in
+//!   [`rnea_derivatives_with_external_forces`] only.
 //! - Planar, spherical and floating joints inside the tree are rejected with a typed error.
 //! - Lookups by an id that did not come from this model (e.g. `BodyId(99)`) panic; ids from
 //!   [`Model::frame_id`] / [`Model::body_id`] are always valid.
