@@ -70,7 +70,9 @@
 //!   equation and the m force equation, forward and inverse.
 //! - [`PartitionOde`]: the partition driven by a [`TorqueInput`] as a [`tether_dae::OdeSystem`]
 //!   in `(z₂, ż₂)`; θ¹ = Ω(θ²) is rebuilt by Newton at every state (no constraint drift), λ at
-//!   any state from the force equation.
+//!   any state from the force equation; an analytic Jacobian when the torque input and the
+//!   constraints provide their derivatives (docs/theory/mcclamroch-wang1988.md, "Analytic
+//!   Jacobian").
 //!
 //! ## Limitations
 //! - Constraints act on frame origins and frame axes of a model with `nq = nv` (no free-flyer
@@ -104,6 +106,7 @@ mod desired;
 mod error;
 mod frame_kinematics;
 mod partition;
+mod partition_jacobian;
 mod partition_ode;
 mod reduced;
 mod reduced_jacobian;

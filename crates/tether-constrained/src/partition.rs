@@ -266,6 +266,11 @@ impl PartitionData {
     pub fn constraints(&self) -> &ConstraintData {
         &self.constraints
     }
+
+    /// T of the last evaluation and Ṫ of the last [`McClamrochPartition::tangent_rate`].
+    pub(crate) fn tangent_and_rate(&self) -> (&DMatrix<f64>, &DMatrix<f64>) {
+        (&self.terms.tangent, &self.tangent_rate)
+    }
 }
 
 fn invalid(reason: String) -> ConstrainedError {
@@ -547,6 +552,16 @@ impl McClamrochPartition {
         z2_rate: &[f64],
     ) -> Result<&'d DMatrix<f64>, ConstrainedError> {
         self.evaluate(d, z2, z2_rate)?;
+        self.tangent_rate_of_evaluation(d)?;
+        Ok(&d.tangent_rate)
+    }
+
+    /// The full Ṫ at the point of the last [`Self::evaluate`] in `d` (its θ, θ̇, T and the
+    /// factorised G₁), without evaluating the partition again.
+    pub(crate) fn tangent_rate_of_evaluation(
+        &self,
+        d: &mut PartitionData,
+    ) -> Result<(), ConstrainedError> {
         d.tangent_rate.fill(0.0);
         for j in 0..self.free.len() {
             for sign in [1.0, -1.0] {
@@ -574,7 +589,7 @@ impl McClamrochPartition {
                 d.tangent_rate[(c, j)] = d.work_m[i];
             }
         }
-        Ok(&d.tangent_rate)
+        Ok(())
     }
 
     /// Forward dynamics at `(z₂, ż₂)` under `tau` (n): z̈₂ from the motion equation (H2.26),

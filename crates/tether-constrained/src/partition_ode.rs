@@ -18,6 +18,12 @@
 //! `G θ̇ = 0` exactly (`G T = 0`): there is no drift to stabilise. λ is not part of the state;
 //! [`PartitionOde::multipliers`] recovers it at any `(t, y)`.
 //!
+//! Jacobian: analytic ([`OdeSystem::jacobian`], `partition_jacobian.rs` in the source) when
+//! the torque input and every constraint of the stack provide their derivatives
+//! ([`TorqueInput::has_derivatives`], [`crate::HolonomicConstraint::has_derivatives`]); then
+//! an implicit integrator needs no difference columns. Otherwise [`OdeSystem::has_jacobian`]
+//! is false.
+//!
 //! Cost: each right-hand side evaluates the partition twice (once for `(θ, θ̇)` to feed the
 //! input, once inside [`McClamrochPartition::forward_dynamics`], whose Newton then starts on the
 //! solution and stops at iteration 0). Allocation: none per evaluation beyond what the torque
@@ -27,11 +33,15 @@
 //! [`ConstrainedError::DimensionMismatch`] for a state of the wrong length; every error of
 //! [`McClamrochPartition::forward_dynamics`] (`NotConverged` if Newton for Ω fails,
 //! `SingularPartition` where G₁ becomes singular, `SingularTaskMatrix` for a singular Tᵀ M T)
-//! and of the torque input. Through [`OdeSystem::rhs`] they reach the integrator as an
-//! [`EvalError`] carrying the message.
+//! and of the torque input. Through [`OdeSystem::rhs`] and [`OdeSystem::jacobian`] they reach
+//! the integrator as an [`EvalError`] whose cause is the [`ConstrainedError`]
+//! ([`EvalError::downcast_ref`]).
 
+use faer::MatMut;
 use nalgebra::DVector;
 use tether_dae::{EvalError, EvalResult, OdeSystem};
+
+use crate::partition_jacobian::PartitionInput;
 
 use crate::stack::check_len;
 use crate::{ConstrainedError, McClamrochPartition, PartitionData, PartitionSolution, TorqueInput};
@@ -41,11 +51,11 @@ use crate::{ConstrainedError, McClamrochPartition, PartitionData, PartitionSolut
 /// The partition is the shared description; the ODE owns its [`PartitionData`] (one per
 /// thread).
 pub struct PartitionOde<U> {
-    partition: McClamrochPartition,
-    data: PartitionData,
-    input: U,
-    q: DVector<f64>,
-    v: DVector<f64>,
+    pub(crate) partition: McClamrochPartition,
+    pub(crate) data: PartitionData,
+    pub(crate) input: PartitionInput<U>,
+    pub(crate) q: DVector<f64>,
+    pub(crate) v: DVector<f64>,
     tau: DVector<f64>,
 }
 
@@ -65,8 +75,8 @@ impl<U: TorqueInput> PartitionOde<U> {
         let n = partition.model().nv();
         Self {
             data: partition.data(),
+            input: PartitionInput::new(&partition, input),
             partition,
-            input,
             q: DVector::zeros(n),
             v: DVector::zeros(n),
             tau: DVector::zeros(n),
@@ -87,7 +97,7 @@ impl<U: TorqueInput> PartitionOde<U> {
     }
     /// The torque input.
     pub fn input_mut(&mut self) -> &mut U {
-        &mut self.input
+        self.input.input_mut()
     }
 
     /// Number of free coordinates `k = n − m`.
@@ -118,7 +128,7 @@ impl<U: TorqueInput> PartitionOde<U> {
         let terms = self.partition.evaluate(&mut self.data, z2, w2)?;
         self.q.copy_from(&terms.q);
         self.v.copy_from(&terms.v);
-        self.input.torque(
+        self.input.input_mut().torque(
             t,
             self.q.as_slice(),
             self.v.as_slice(),
@@ -169,11 +179,29 @@ impl<U: TorqueInput> OdeSystem for PartitionOde<U> {
 
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> EvalResult {
         let k = self.free_dim();
+        check_len(
+            "partition ODE derivative (z2 rate, z2 acceleration)",
+            2 * k,
+            dy.len(),
+        )
+        .map_err(EvalError::from_source)?;
         let s = self.solve_at(t, y).map_err(EvalError::from_source)?;
         let (dz, dw) = dy.split_at_mut(k);
         dw.copy_from_slice(s.z2_acceleration.as_slice());
         dz.copy_from_slice(&y[k..]);
         Ok(())
+    }
+
+    /// True when the torque input and every constraint of the stack provide their derivatives
+    /// ([`TorqueInput::has_derivatives`], [`crate::ConstraintStack::has_derivatives`]).
+    fn has_jacobian(&self) -> bool {
+        self.input.has_jacobian()
+    }
+
+    /// The analytic `∂ẏ/∂y` (`partition_jacobian.rs` in the source). Afterwards the constraint
+    /// data of [`Self::data`] hold an evaluation of Ṫ's polarisation, not the one at `(θ, θ̇)`.
+    fn jacobian(&mut self, t: f64, y: &[f64], jac: MatMut<'_, f64>) -> EvalResult {
+        self.partition_jacobian(t, y, jac)
     }
 }
 
