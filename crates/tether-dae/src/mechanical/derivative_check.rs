@@ -41,7 +41,7 @@
 
 use faer::Mat;
 
-use super::derivatives::finite_matrix;
+use super::derivatives::{evaluate, evaluate_pair, finite_matrix};
 use super::workspace::{callback_error, check_len};
 use crate::{DaeError, MechanicalSystem};
 
@@ -82,6 +82,20 @@ impl DerivativeCheck {
                 name: "absolute_tolerance",
                 value: self.absolute_tolerance,
                 reason: "must be finite and >= 0",
+            });
+        }
+        Ok(())
+    }
+
+    /// [`DerivativeCheck::validate`], and [`DaeError::InvalidOption`] (`"derivative_check"`)
+    /// for a system without derivative hooks (`has_derivatives` false): there is nothing to check.
+    pub(super) fn validate_for(&self, has_derivatives: bool) -> Result<(), DaeError> {
+        self.validate()?;
+        if !has_derivatives {
+            return Err(DaeError::InvalidOption {
+                name: "derivative_check",
+                value: self.relative_tolerance,
+                reason: "the system has no derivative hooks (has_derivatives is false)",
             });
         }
         Ok(())
@@ -198,14 +212,7 @@ pub fn check_derivatives<S: MechanicalSystem + ?Sized>(
     v: &[f64],
     check: &DerivativeCheck,
 ) -> Result<(), DaeError> {
-    check.validate()?;
-    if !system.has_derivatives() {
-        return Err(DaeError::InvalidOption {
-            name: "derivative_check",
-            value: check.relative_tolerance,
-            reason: "the system has no derivative hooks (has_derivatives is false)",
-        });
-    }
+    check.validate_for(system.has_derivatives())?;
     let (n, m) = (system.n(), system.m());
     check_len("q", q, n)?;
     check_len("v", v, n)?;
@@ -222,12 +229,9 @@ pub fn check_derivatives<S: MechanicalSystem + ?Sized>(
     };
 
     // df_dq, df_dv.
-    let callback = "forces_jacobians";
-    system
-        .forces_jacobians(t, q, v, a1.as_mut(), a2.as_mut())
-        .map_err(|e| callback_error(callback, t, e))?;
-    finite_matrix(callback, t, &a1)?;
-    finite_matrix(callback, t, &a2)?;
+    evaluate_pair("forces_jacobians", t, (&mut a1, &mut a2), |a, b| {
+        system.forces_jacobians(t, q, v, a, b)
+    })?;
     central("forces", t, q, n, &mut fd, |x, out| {
         forces(system, x, v, out)
     })?;
@@ -238,12 +242,9 @@ pub fn check_derivatives<S: MechanicalSystem + ?Sized>(
     check.compare("df_dv", t, &a2, &fd)?;
 
     // dMw_dq.
-    let callback = "mass_matrix_product_derivative";
-    a1.fill(0.0);
-    system
-        .mass_matrix_product_derivative(t, q, &pn, a1.as_mut())
-        .map_err(|e| callback_error(callback, t, e))?;
-    finite_matrix(callback, t, &a1)?;
+    evaluate("mass_matrix_product_derivative", t, &mut a1, |o| {
+        system.mass_matrix_product_derivative(t, q, &pn, o)
+    })?;
     central("mass_matrix", t, q, n, &mut fd, |x, out| {
         mass.fill(0.0);
         system
@@ -259,23 +260,21 @@ pub fn check_derivatives<S: MechanicalSystem + ?Sized>(
         s.constraint_jacobian(t, x, g.as_mut())
             .map_err(|e| callback_error("constraint_jacobian", t, e))
     };
-    let callback = "constraint_jacobian_product_derivative";
-    system
-        .constraint_jacobian_product_derivative(t, q, &pn, b1.as_mut())
-        .map_err(|e| callback_error(callback, t, e))?;
-    finite_matrix(callback, t, &b1)?;
+    evaluate("constraint_jacobian_product_derivative", t, &mut b1, |o| {
+        system.constraint_jacobian_product_derivative(t, q, &pn, o)
+    })?;
     central("constraint_jacobian", t, q, m, &mut fd_m, |x, out| {
         constraint_jacobian(system, x, &mut g)?;
         mat_vec(&g, &pn, out);
         Ok(())
     })?;
     check.compare("dGw_dq", t, &b1, &fd_m)?;
-    let callback = "constraint_jacobian_transpose_product_derivative";
-    a1.fill(0.0);
-    system
-        .constraint_jacobian_transpose_product_derivative(t, q, &pm, a1.as_mut())
-        .map_err(|e| callback_error(callback, t, e))?;
-    finite_matrix(callback, t, &a1)?;
+    evaluate(
+        "constraint_jacobian_transpose_product_derivative",
+        t,
+        &mut a1,
+        |o| system.constraint_jacobian_transpose_product_derivative(t, q, &pm, o),
+    )?;
     central("constraint_jacobian", t, q, n, &mut fd, |x, out| {
         constraint_jacobian(system, x, &mut g)?;
         mat_t_vec(&g, &pm, out);
@@ -284,13 +283,9 @@ pub fn check_derivatives<S: MechanicalSystem + ?Sized>(
     check.compare("dGtmu_dq", t, &a1, &fd)?;
 
     // dgamma_dq, dgamma_dv.
-    let callback = "gamma_jacobians";
-    b1.fill(0.0);
-    system
-        .gamma_jacobians(t, q, v, b1.as_mut(), b2.as_mut())
-        .map_err(|e| callback_error(callback, t, e))?;
-    finite_matrix(callback, t, &b1)?;
-    finite_matrix(callback, t, &b2)?;
+    evaluate_pair("gamma_jacobians", t, (&mut b1, &mut b2), |a, b| {
+        system.gamma_jacobians(t, q, v, a, b)
+    })?;
     let gamma = |s: &mut S, q: &[f64], v: &[f64], out: &mut [f64]| {
         s.gamma(t, q, v, out)
             .map_err(|e| callback_error("gamma", t, e))
@@ -305,12 +300,9 @@ pub fn check_derivatives<S: MechanicalSystem + ?Sized>(
     check.compare("dgamma_dv", t, &b2, &fd_m)?;
 
     // dphit_dq.
-    let callback = "constraint_time_derivative_jacobian";
-    b1.fill(0.0);
-    system
-        .constraint_time_derivative_jacobian(t, q, b1.as_mut())
-        .map_err(|e| callback_error(callback, t, e))?;
-    finite_matrix(callback, t, &b1)?;
+    evaluate("constraint_time_derivative_jacobian", t, &mut b1, |o| {
+        system.constraint_time_derivative_jacobian(t, q, o)
+    })?;
     let callback = "constraint_time_derivative";
     central(callback, t, q, m, &mut fd_m, |x, out| {
         system

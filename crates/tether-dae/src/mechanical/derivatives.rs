@@ -54,7 +54,7 @@ pub(crate) struct Derivatives {
 }
 
 /// Zeroes `out`, lets `hook` write it, and checks the result.
-fn evaluate(
+pub(super) fn evaluate(
     callback: &'static str,
     t: f64,
     out: &mut Mat<f64>,
@@ -66,7 +66,7 @@ fn evaluate(
 }
 
 /// [`evaluate`] for a hook that writes two blocks.
-fn evaluate_pair(
+pub(super) fn evaluate_pair(
     callback: &'static str,
     t: f64,
     (a, b): (&mut Mat<f64>, &mut Mat<f64>),
@@ -127,17 +127,10 @@ impl Derivatives {
     /// Sets the check of the first evaluation.
     ///
     /// # Errors
-    /// [`DaeError::InvalidOption`] from [`DerivativeCheck::validate`], and (`name`
-    /// `"derivative_check"`) when the system has no derivative hooks to check.
+    /// [`DaeError::InvalidOption`] from [`DerivativeCheck::validate_for`]: invalid tolerances,
+    /// or (`name` `"derivative_check"`) a system without derivative hooks to check.
     pub(crate) fn set_check(&mut self, check: DerivativeCheck) -> Result<(), DaeError> {
-        check.validate()?;
-        if !self.enabled {
-            return Err(DaeError::InvalidOption {
-                name: "derivative_check",
-                value: check.relative_tolerance,
-                reason: "the system has no derivative hooks (has_derivatives is false)",
-            });
-        }
+        check.validate_for(self.enabled)?;
         self.check = Some(check);
         self.checked = false;
         Ok(())
