@@ -21,6 +21,23 @@ pub const VDPOL_Y0: [f64; 2] = [2.0, 0.0];
 /// Reference solution of [`VanDerPolScaled`] with ε = 1e-6 at t = 2 (see the module docs).
 pub const VDPOL_REFERENCE_T2: [f64; 2] = [1.706_167_732_170_483, -0.892_809_701_024_797_5];
 
+/// `y1' = y2`, `y2' = (μ (1 − y1²) y2 − y1) / ε`: the classical form is `ε = 1`, the scaled
+/// form `μ = 1` (a factor or divisor 1 is exact, so each form rounds as written out).
+fn rhs(mu: f64, epsilon: f64, y: &[f64], dy: &mut [f64]) -> EvalResult {
+    dy[0] = y[1];
+    dy[1] = (mu * (1.0 - y[0] * y[0]) * y[1] - y[0]) / epsilon;
+    Ok(())
+}
+
+/// The Jacobian of [`rhs`].
+fn jacobian(mu: f64, epsilon: f64, y: &[f64], mut jac: MatMut<'_, f64>) -> EvalResult {
+    jac[(0, 0)] = 0.0;
+    jac[(0, 1)] = 1.0;
+    jac[(1, 0)] = (-2.0 * mu * y[0] * y[1] - 1.0) / epsilon;
+    jac[(1, 1)] = mu * (1.0 - y[0] * y[0]) / epsilon;
+    Ok(())
+}
+
 /// Classical Van der Pol oscillator with parameter `mu` (≥ 0).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct VanDerPol {
@@ -34,21 +51,15 @@ impl OdeSystem for VanDerPol {
     }
 
     fn rhs(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) -> EvalResult {
-        dy[0] = y[1];
-        dy[1] = self.mu * (1.0 - y[0] * y[0]) * y[1] - y[0];
-        Ok(())
+        rhs(self.mu, 1.0, y, dy)
     }
 
     fn has_jacobian(&self) -> bool {
         true
     }
 
-    fn jacobian(&mut self, _t: f64, y: &[f64], mut jac: MatMut<'_, f64>) -> EvalResult {
-        jac[(0, 0)] = 0.0;
-        jac[(0, 1)] = 1.0;
-        jac[(1, 0)] = -2.0 * self.mu * y[0] * y[1] - 1.0;
-        jac[(1, 1)] = self.mu * (1.0 - y[0] * y[0]);
-        Ok(())
+    fn jacobian(&mut self, _t: f64, y: &[f64], jac: MatMut<'_, f64>) -> EvalResult {
+        jacobian(self.mu, 1.0, y, jac)
     }
 }
 
@@ -65,20 +76,14 @@ impl OdeSystem for VanDerPolScaled {
     }
 
     fn rhs(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) -> EvalResult {
-        dy[0] = y[1];
-        dy[1] = ((1.0 - y[0] * y[0]) * y[1] - y[0]) / self.epsilon;
-        Ok(())
+        rhs(1.0, self.epsilon, y, dy)
     }
 
     fn has_jacobian(&self) -> bool {
         true
     }
 
-    fn jacobian(&mut self, _t: f64, y: &[f64], mut jac: MatMut<'_, f64>) -> EvalResult {
-        jac[(0, 0)] = 0.0;
-        jac[(0, 1)] = 1.0;
-        jac[(1, 0)] = (-2.0 * y[0] * y[1] - 1.0) / self.epsilon;
-        jac[(1, 1)] = (1.0 - y[0] * y[0]) / self.epsilon;
-        Ok(())
+    fn jacobian(&mut self, _t: f64, y: &[f64], jac: MatMut<'_, f64>) -> EvalResult {
+        jacobian(1.0, self.epsilon, y, jac)
     }
 }
