@@ -139,26 +139,7 @@ impl MechanicalSystem for PlanarDoublePendulum {
         true
     }
 
-    fn forces_jacobians(
-        &mut self,
-        _t: f64,
-        _q: &[f64],
-        _v: &[f64],
-        _df_dq: MatMut<'_, f64>,
-        _df_dv: MatMut<'_, f64>,
-    ) -> EvalResult {
-        Ok(())
-    }
-
-    fn mass_matrix_product_derivative(
-        &mut self,
-        _t: f64,
-        _q: &[f64],
-        _w: &[f64],
-        _out: MatMut<'_, f64>,
-    ) -> EvalResult {
-        Ok(())
-    }
+    constant_mass_and_forces_hooks!();
 
     fn constraint_jacobian_product_derivative(
         &mut self,
@@ -260,29 +241,13 @@ impl OdeSystem for DoublePendulumAngleOde {
 
 #[cfg(test)]
 mod tests {
+    use super::super::assert_consistent_with_gamma;
     use super::*;
-    use faer::Mat;
 
     #[test]
     fn state_from_angles_is_consistent_and_gamma_matches_g_dot() {
         let mut p = PlanarDoublePendulum::new([1.0, 2.0], [1.0, 0.5], 9.81).unwrap();
         let (q, v) = p.state_from_angles([0.4, -1.1], [0.3, 2.0]);
-        let mut phi = [0.0; 2];
-        p.constraint(0.0, &q, &mut phi).unwrap();
-        assert!(phi.iter().all(|x| x.abs() < 1e-15));
-        let mut g = Mat::<f64>::zeros(2, 4);
-        p.constraint_jacobian(0.0, &q, g.as_mut()).unwrap();
-        let h = 1e-7;
-        let qh: Vec<f64> = q.iter().zip(&v).map(|(a, b)| a + h * b).collect();
-        let mut gh = Mat::<f64>::zeros(2, 4);
-        p.constraint_jacobian(0.0, &qh, gh.as_mut()).unwrap();
-        let mut gamma = [0.0; 2];
-        p.gamma(0.0, &q, &v, &mut gamma).unwrap();
-        for i in 0..2 {
-            let gv: f64 = (0..4).map(|j| g[(i, j)] * v[j]).sum();
-            assert!(gv.abs() < 1e-14);
-            let gdot_v: f64 = (0..4).map(|j| (gh[(i, j)] - g[(i, j)]) * v[j]).sum::<f64>() / h;
-            assert!((gamma[i] + gdot_v).abs() < 1e-5);
-        }
+        assert_consistent_with_gamma(&mut p, &q, &v, [1e-15, 1e-14, 1e-5]);
     }
 }

@@ -20,6 +20,34 @@ use faer::MatMut;
 
 use crate::{EvalResult, MechanicalSystem, OdeSystem};
 
+/// The derivative hooks `forces_jacobians` and `mass_matrix_product_derivative` of a
+/// [`MechanicalSystem`] whose mass matrix and forces are constant: `∂f/∂q`, `∂f/∂v` and
+/// `∂(M w)/∂q` are zero, which the outputs are when the hooks are called.
+macro_rules! constant_mass_and_forces_hooks {
+    () => {
+        fn forces_jacobians(
+            &mut self,
+            _t: f64,
+            _q: &[f64],
+            _v: &[f64],
+            _df_dq: MatMut<'_, f64>,
+            _df_dv: MatMut<'_, f64>,
+        ) -> EvalResult {
+            Ok(())
+        }
+
+        fn mass_matrix_product_derivative(
+            &mut self,
+            _t: f64,
+            _q: &[f64],
+            _w: &[f64],
+            _out: MatMut<'_, f64>,
+        ) -> EvalResult {
+            Ok(())
+        }
+    };
+}
+
 pub mod arenstorf;
 pub mod double_pendulum;
 pub mod harmonic_oscillator;
@@ -79,5 +107,36 @@ impl<S: MechanicalSystem> MechanicalSystem for WithoutDerivatives<S> {
     }
     fn gamma(&mut self, t: f64, q: &[f64], v: &[f64], gamma: &mut [f64]) -> EvalResult {
         self.0.gamma(t, q, v, gamma)
+    }
+}
+
+/// Asserts that `(q, v)` of `system` at `t = 0` is consistent, `|Φ_k| < tol[0]` and
+/// `|(G v)_k| < tol[1]`, and that `γ = −(d/dt G) v` to `tol[2]`, with `d/dt G` the forward
+/// difference of `G` along `v`.
+#[cfg(test)]
+pub(crate) fn assert_consistent_with_gamma<S: MechanicalSystem>(
+    system: &mut S,
+    q: &[f64],
+    v: &[f64],
+    tol: [f64; 3],
+) {
+    use faer::Mat;
+    let (n, m) = (system.n(), system.m());
+    let mut phi = vec![0.0; m];
+    system.constraint(0.0, q, &mut phi).unwrap();
+    assert!(phi.iter().all(|x| x.abs() < tol[0]), "Φ = {phi:?}");
+    let mut g = Mat::<f64>::zeros(m, n);
+    system.constraint_jacobian(0.0, q, g.as_mut()).unwrap();
+    let h = 1e-7;
+    let qh: Vec<f64> = q.iter().zip(v).map(|(a, b)| a + h * b).collect();
+    let mut gh = Mat::<f64>::zeros(m, n);
+    system.constraint_jacobian(0.0, &qh, gh.as_mut()).unwrap();
+    let mut gamma = vec![0.0; m];
+    system.gamma(0.0, q, v, &mut gamma).unwrap();
+    for i in 0..m {
+        let gv: f64 = (0..n).map(|j| g[(i, j)] * v[j]).sum();
+        assert!(gv.abs() < tol[1], "(G v)_{i} = {gv}");
+        let gdot_v: f64 = (0..n).map(|j| (gh[(i, j)] - g[(i, j)]) * v[j]).sum::<f64>() / h;
+        assert!((gamma[i] + gdot_v).abs() < tol[2], "γ_{i} = {}", gamma[i]);
     }
 }

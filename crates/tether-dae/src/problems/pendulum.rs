@@ -124,26 +124,7 @@ impl MechanicalSystem for PlanarPendulum {
         true
     }
 
-    fn forces_jacobians(
-        &mut self,
-        _t: f64,
-        _q: &[f64],
-        _v: &[f64],
-        _df_dq: MatMut<'_, f64>,
-        _df_dv: MatMut<'_, f64>,
-    ) -> EvalResult {
-        Ok(())
-    }
-
-    fn mass_matrix_product_derivative(
-        &mut self,
-        _t: f64,
-        _q: &[f64],
-        _w: &[f64],
-        _out: MatMut<'_, f64>,
-    ) -> EvalResult {
-        Ok(())
-    }
+    constant_mass_and_forces_hooks!();
 
     fn constraint_jacobian_product_derivative(
         &mut self,
@@ -225,28 +206,14 @@ impl OdeSystem for PendulumAngleOde {
 
 #[cfg(test)]
 mod tests {
+    use super::super::assert_consistent_with_gamma;
     use super::*;
-    use faer::Mat;
 
     #[test]
     fn state_from_angle_is_consistent_and_gamma_matches_g_dot() {
         let mut p = PlanarPendulum::new(1.5, 0.8, 9.81).unwrap();
         let (q, v) = p.state_from_angle(0.7, -1.3);
-        let mut phi = [0.0];
-        p.constraint(0.0, &q, &mut phi).unwrap();
-        assert!(phi[0].abs() < 1e-15);
-        let mut g = Mat::<f64>::zeros(1, 2);
-        p.constraint_jacobian(0.0, &q, g.as_mut()).unwrap();
-        assert!((g[(0, 0)] * v[0] + g[(0, 1)] * v[1]).abs() < 1e-15);
-        // γ = −(d/dt G) v: finite difference of G along v.
-        let h = 1e-7;
-        let qh = [q[0] + h * v[0], q[1] + h * v[1]];
-        let mut gh = Mat::<f64>::zeros(1, 2);
-        p.constraint_jacobian(0.0, &qh, gh.as_mut()).unwrap();
-        let gdot_v = ((gh[(0, 0)] - g[(0, 0)]) * v[0] + (gh[(0, 1)] - g[(0, 1)]) * v[1]) / h;
-        let mut gamma = [0.0];
-        p.gamma(0.0, &q, &v, &mut gamma).unwrap();
-        assert!((gamma[0] + gdot_v).abs() < 1e-6);
+        assert_consistent_with_gamma(&mut p, &q, &v, [1e-15, 1e-15, 1e-6]);
     }
 
     #[test]
