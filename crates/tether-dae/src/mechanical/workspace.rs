@@ -509,19 +509,8 @@ impl MechanicalWorkspace {
             }
         }
         vdot.copy_from_slice(&self.forces);
-        self.solve_mass(vdot);
-        Self::apply_g(&self.g, vdot, lambda);
-        for i in 0..m {
-            lambda[i] = self.gamma[i] - lambda[i];
-        }
-        self.solve_schur(lambda);
-        let mut w = std::mem::take(&mut self.tmp_n);
-        Self::apply_gt(&self.g, lambda, &mut w);
-        self.solve_mass(&mut w);
-        for (a, wi) in vdot.iter_mut().zip(&w) {
-            *a += wi;
-        }
-        self.tmp_n = w;
+        lambda.copy_from_slice(&self.gamma);
+        self.solve_factored(vdot, lambda);
         self.counts.kkt_solves += 1;
         Ok(())
     }
