@@ -19,7 +19,8 @@ use tether_dae::problems::double_pendulum::{DoublePendulumAngleOde, PlanarDouble
 use tether_dae::problems::pendulum::PlanarPendulum;
 use tether_dae::problems::WithoutDerivatives;
 use tether_dae::{
-    Bdf, BdfDae, BdfOptions, MechanicalSystem, Odassl, OdasslOptions, Solution, SolverStats,
+    Bdf, BdfDae, BdfOptions, DaeError, ImplicitDae, MechanicalSystem, Odassl, OdasslOptions,
+    Solution, SolverStats,
 };
 
 const TOL: f64 = 1e-8;
@@ -60,7 +61,7 @@ fn solve_at<S: MechanicalSystem + Clone>(
     (q, v): (&[f64], &[f64]),
     tol: f64,
 ) -> Solution {
-    let (n, m) = (system.n(), system.m());
+    let n = system.n();
     let t = output_times(T_END);
     let y0: Vec<f64> = q.iter().chain(v).copied().collect();
     let bdf = || Bdf::new(BdfOptions::with_tolerances(tol, tol)).unwrap();
@@ -81,28 +82,16 @@ fn solve_at<S: MechanicalSystem + Clone>(
                 .solve_with_projection(&mut ode, 0.0, &y0, &t, &mut projection)
                 .unwrap()
         }
-        Run::Ggl => {
-            let mut dae = GglDae::new(system);
-            let dim = 2 * (n + m);
-            let (mut y, mut yp) = (vec![0.0; dim], vec![0.0; dim]);
-            dae.consistent_derivative(0.0, q, v, &mut y, &mut yp)
-                .unwrap();
-            BdfDae::new(dae_options(n, dim, tol))
-                .unwrap()
-                .solve(&mut dae, 0.0, &y, &yp, &t)
-                .unwrap()
-        }
-        Run::Index3QOnly => {
-            let mut dae = Index3Dae::with_velocities_excluded(system);
-            let dim = 2 * n + m;
-            let (mut y, mut yp) = (vec![0.0; dim], vec![0.0; dim]);
-            dae.consistent_derivative(0.0, q, v, &mut y, &mut yp)
-                .unwrap();
-            BdfDae::new(dae_options(n, dim, tol))
-                .unwrap()
-                .solve(&mut dae, 0.0, &y, &yp, &t)
-                .unwrap()
-        }
+        Run::Ggl => bdf_dae(GglDae::new(system), n, tol, &t, |dae, y, yp| {
+            dae.consistent_derivative(0.0, q, v, y, yp)
+        }),
+        Run::Index3QOnly => bdf_dae(
+            Index3Dae::with_velocities_excluded(system),
+            n,
+            tol,
+            &t,
+            |dae, y, yp| dae.consistent_derivative(0.0, q, v, y, yp),
+        ),
         Run::Odassl => {
             let mut dae = OverdeterminedMechanical::new(system);
             let (mut y, mut yp) = (vec![0.0; 2 * n], vec![0.0; 2 * n]);
@@ -118,6 +107,24 @@ fn solve_at<S: MechanicalSystem + Clone>(
                 .unwrap()
         }
     }
+}
+
+/// The BDF at `tol` ([`dae_options`]) on `dae` from the consistent start that `start` writes,
+/// outputs at `t`; `n` coordinates.
+fn bdf_dae<D: ImplicitDae>(
+    mut dae: D,
+    n: usize,
+    tol: f64,
+    t: &[f64],
+    start: impl FnOnce(&mut D, &mut [f64], &mut [f64]) -> Result<(), DaeError>,
+) -> Solution {
+    let dim = dae.dim();
+    let (mut y, mut yp) = (vec![0.0; dim], vec![0.0; dim]);
+    start(&mut dae, &mut y, &mut yp).unwrap();
+    BdfDae::new(dae_options(n, dim, tol))
+        .unwrap()
+        .solve(&mut dae, 0.0, &y, &yp, t)
+        .unwrap()
 }
 
 /// One run's work and position error.
