@@ -716,6 +716,30 @@ impl<U: TorqueInput> MechanicalSystem for DescriptorSystem<U> {
         Ok(())
     }
 
+    fn constraint_residuals(
+        &mut self,
+        t: f64,
+        q: &[f64],
+        v: &[f64],
+        phi: &mut [f64],
+        velocity: &mut [f64],
+    ) -> Result<bool, EvalError> {
+        // As in `constraint`: only G at another point goes stale.
+        if !self.positions_at.holds(t, q) {
+            self.positions_at.valid = false;
+        }
+        let DescriptorData {
+            rbd, constraints, ..
+        } = &mut self.data;
+        let d = &self.descriptor;
+        let residual = d
+            .stack
+            .evaluate_velocity_residual(&d.model, rbd, constraints, t, q, v, velocity)
+            .map_err(eval_err)?;
+        phi.copy_from_slice(residual.as_slice());
+        Ok(true)
+    }
+
     fn constraint_jacobian(&mut self, t: f64, q: &[f64], g: MatMut<'_, f64>) -> EvalResult {
         copy_into(self.positions(t, q)?.jacobian(), g);
         Ok(())
@@ -899,6 +923,25 @@ mod tests {
         system.constraint(0.0, &q2, &mut phi).unwrap();
         system.constraint_jacobian(0.0, &q2, g.as_mut()).unwrap();
         assert_eq!(as_dmatrix(&g), fresh(&q2));
+        // Φ with G v + Φ_t in one evaluation, at another point and at the cached one.
+        let mut velocity = [0.0; 4];
+        for q in [q1.as_slice(), q2.as_slice()] {
+            assert!(system
+                .constraint_residuals(0.0, q, &v, &mut phi, &mut velocity)
+                .unwrap());
+            let mut data = dm.data();
+            let c = dm.evaluate_constraints(&mut data, 0.0, q, &v).unwrap();
+            assert_eq!(phi.as_slice(), c.residual().as_slice());
+            let gv = c.jacobian() * DVector::from_column_slice(&v) + c.time_derivative();
+            for (got, want) in velocity.iter().zip(gv.iter()) {
+                assert!(
+                    (got - want).abs() <= 1e-14 * (1.0 + want.abs()),
+                    "{got} vs {want}"
+                );
+            }
+            system.constraint_jacobian(0.0, &q2, g.as_mut()).unwrap();
+            assert_eq!(as_dmatrix(&g), fresh(&q2));
+        }
         system.gamma(0.0, &q1, &v, &mut phi).unwrap();
         system.constraint_jacobian(0.0, &q1, g.as_mut()).unwrap();
         assert_eq!(as_dmatrix(&g), fresh(&q1));

@@ -33,8 +33,8 @@
 
 use nalgebra::DMatrix;
 use tether_rbd::{
-    forward_kinematics, frame_classical_acceleration, frame_jacobian, frame_placement, Data,
-    FrameDerivatives, FrameId, Model, ReferenceFrame,
+    forward_kinematics, frame_classical_acceleration, frame_jacobian, frame_placement,
+    frame_velocity, Data, FrameDerivatives, FrameId, Model, ReferenceFrame,
 };
 
 mod derivatives;
@@ -351,6 +351,51 @@ impl ConstraintStack {
         Ok(&b.residual)
     }
 
+    /// Evaluates Φ, Φ_t and the velocity-level residual `G v + Φ_t` at `(t, q, v)` without
+    /// forming G: forward kinematics with `v`, every frame's twist from the body velocities
+    /// ([`frame_velocity`], `J v` without `J`) and the rows at those twists, `(G v)_i = gᵢ · V`
+    /// for row gradient `gᵢ` and frame twist `V` — the residual of an output projection. Φ and
+    /// Φ_t go into `out` (Φ is returned), `G v + Φ_t` into `velocity_residual`; G and γ in `out`
+    /// are left as they are.
+    ///
+    /// # Errors
+    /// As [`ConstraintStack::evaluate`]; `DimensionMismatch` for a `velocity_residual` whose
+    /// length is not [`Self::dim`].
+    #[allow(clippy::too_many_arguments)]
+    pub fn evaluate_velocity_residual<'d>(
+        &self,
+        model: &Model,
+        data: &mut Data,
+        out: &'d mut ConstraintData,
+        t: f64,
+        q: &[f64],
+        v: &[f64],
+        velocity_residual: &mut [f64],
+    ) -> Result<&'d nalgebra::DVector<f64>, ConstrainedError> {
+        check_len("v", self.nv, v.len())?;
+        check_len("velocity residual", self.dim(), velocity_residual.len())?;
+        self.placements(model, data, out, q, Some(v))?;
+        let b = out.buffers_mut();
+        for (slot, &frame) in self.frames.iter().enumerate() {
+            b.twists[slot] = frame_velocity(model, data, frame, ReferenceFrame::LocalWorldAligned)?;
+        }
+        for (c, slot, rows) in self.constraint_rows() {
+            c.evaluate(
+                t,
+                &b.placements[slot],
+                &b.twists[slot],
+                &mut b.rows[rows.clone()],
+            )?;
+            for i in rows {
+                let row = &b.rows[i];
+                b.residual[i] = row.residual;
+                b.time_derivative[i] = row.time_derivative;
+                velocity_residual[i] = row.gradient.dot(&b.twists[slot]) + row.time_derivative;
+            }
+        }
+        Ok(&b.residual)
+    }
+
     /// Checks the model, the data and `q`, runs forward kinematics (with `v` if given) and
     /// writes every frame's world placement into `out`.
     fn placements(
@@ -610,6 +655,30 @@ pub(crate) mod tests {
         assert_eq!(positions.residual(), expected.residual());
         assert_eq!(positions.time_derivative(), expected.time_derivative());
         assert_eq!(positions.jacobian(), expected.jacobian());
+        let mut velocity = vec![0.0; stack.dim()];
+        let phi = stack
+            .evaluate_velocity_residual(&model, &mut data, &mut only, 0.3, &q, &v, &mut velocity)
+            .unwrap();
+        assert_eq!(phi, expected.residual());
+        let gv = expected.jacobian() * nalgebra::DVector::from_column_slice(&v)
+            + expected.time_derivative();
+        for (i, (got, want)) in velocity.iter().zip(gv.iter()).enumerate() {
+            assert!(
+                (got - want).abs() <= 1e-14 * (1.0 + want.abs()),
+                "row {i}: {got} against G v + Φ_t = {want}"
+            );
+        }
+        assert!(stack
+            .evaluate_velocity_residual(
+                &model,
+                &mut data,
+                &mut only,
+                0.3,
+                &q,
+                &v,
+                &mut velocity[1..]
+            )
+            .is_err());
     }
 
     #[test]

@@ -266,6 +266,25 @@ pub trait MechanicalSystem {
     /// Writes `γ(t, q, v)` (m) such that `G v̇ = γ` on the acceleration level.
     fn gamma(&mut self, t: f64, q: &[f64], v: &[f64], gamma: &mut [f64]) -> EvalResult;
 
+    /// Writes `Φ(t, q)` into `phi` and the velocity residual `G(q) v + Φ_t(t, q)` into
+    /// `velocity` (both m) and returns `Ok(true)`, for a system that evaluates the two together
+    /// more cheaply than through [`constraint`](MechanicalSystem::constraint),
+    /// [`constraint_jacobian`](MechanicalSystem::constraint_jacobian) and
+    /// [`constraint_time_derivative`](MechanicalSystem::constraint_time_derivative) (a robot:
+    /// the frames' twists from forward kinematics with `v`, without forming G). The residual
+    /// checks and output projections of the formulations call it. The default writes nothing
+    /// and returns `Ok(false)`: the caller then uses those three callbacks.
+    fn constraint_residuals(
+        &mut self,
+        _t: f64,
+        _q: &[f64],
+        _v: &[f64],
+        _phi: &mut [f64],
+        _velocity: &mut [f64],
+    ) -> Result<bool, EvalError> {
+        Ok(false)
+    }
+
     /// Whether the derivative hooks below are all implemented (see the trait documentation);
     /// otherwise (the default) the formulations use finite differences. A formulation reads it
     /// once, when it is built.

@@ -12,8 +12,9 @@
 use nalgebra::{Isometry3, Vector6};
 
 use crate::data::Data;
+use crate::jacobian::ReferenceFrame;
 use crate::joint::{free_flyer_transform, placement_1dof, JointModel};
-use crate::model::{check_configuration, check_vector, FrameId, Model};
+use crate::model::{check_configuration, check_frame, check_vector, FrameId, Model};
 use crate::spatial::{motion_cross, Se3};
 use crate::RbdError;
 
@@ -152,6 +153,34 @@ pub fn forward_kinematics(
 pub fn frame_placement(model: &Model, data: &Data, frame: FrameId) -> Isometry3<f64> {
     let f = &model.frames[frame.0];
     data.world_from_body[f.body.0] * f.body_from_frame
+}
+
+/// The twist of `frame` (linear first, at the frame origin) in `reference` axes, from the body
+/// velocities of the last [`forward_kinematics`] call with `v`: `J(q) v` without forming `J`
+/// (Pinocchio's `getFrameVelocity`). With `r` the frame origin in its body and `(v_b, ω_b)` the
+/// body's velocity in its own frame, the origin moves with `v_b + ω_b × r`; the result is that
+/// pair rotated into world axes ([`ReferenceFrame::LocalWorldAligned`]) or frame axes
+/// ([`ReferenceFrame::Local`]).
+///
+/// # Errors
+/// [`RbdError::InvalidId`] if `frame` is not a frame of `model`.
+pub fn frame_velocity(
+    model: &Model,
+    data: &Data,
+    frame: FrameId,
+    reference: ReferenceFrame,
+) -> Result<Vector6<f64>, RbdError> {
+    check_frame(model, frame)?;
+    let f = &model.frames[frame.0];
+    let body_v = &data.v[f.body.0];
+    let w = body_v.fixed_rows::<3>(3).into_owned();
+    let v = body_v.fixed_rows::<3>(0) + w.cross(&f.body_from_frame.translation.vector);
+    let rotation = match reference {
+        ReferenceFrame::LocalWorldAligned => data.world_from_body[f.body.0].rotation,
+        ReferenceFrame::Local => f.body_from_frame.rotation.inverse(),
+    };
+    let (v, w) = (rotation * v, rotation * w);
+    Ok(Vector6::new(v.x, v.y, v.z, w.x, w.y, w.z))
 }
 
 #[cfg(test)]

@@ -24,7 +24,7 @@
 //! - [`Model`] from URDF ([`Model::from_urdf_file`]), from [`ModelBuilder`] or from a DH table
 //!   ([`DhTable`]); revolute, continuous, prismatic, fixed (merged, kept as frames), mimic joints
 //!   and a free-flyer root; immutable after build. [`Data`] holds every work buffer.
-//! - Algorithms, one file each: [`forward_kinematics`], [`frame_jacobian`],
+//! - Algorithms, one file each: [`forward_kinematics`] (with [`frame_velocity`]), [`frame_jacobian`],
 //!   [`frame_jacobian_time_variation`], [`frame_classical_acceleration`] (J̇q̇), [`rnea`],
 //!   [`crba`], [`aba`], [`nonlinear_effects`], [`gravity_torques`], [`coriolis_matrix`],
 //!   [`joint_torque_regressor`], [`slotine_li_regressor`], [`kinetic_energy`],
@@ -85,7 +85,7 @@ pub use error::RbdError;
 pub use frame_acceleration::frame_classical_acceleration;
 pub use frame_derivatives::{frame_kinematics_derivatives, FrameDerivatives};
 pub use jacobian::{frame_jacobian, frame_jacobian_time_variation, ReferenceFrame};
-pub use kinematics::{forward_kinematics, frame_placement};
+pub use kinematics::{forward_kinematics, frame_placement, frame_velocity};
 pub use model::{
     BodyId, Frame, FrameId, FrameKind, InertiaCheck, JointKind, JointProperties, Mimic, Model,
     ModelBuilder,

@@ -11,8 +11,8 @@ use nalgebra::{DMatrix, DVector, UnitQuaternion, Vector6};
 use proptest::prelude::*;
 use tether_rbd::{
     aba, crba, forward_kinematics, frame_classical_acceleration, frame_jacobian,
-    frame_jacobian_time_variation, frame_placement, gravity_torques, nonlinear_effects, rnea, Data,
-    FrameId, Model, RbdError, ReferenceFrame,
+    frame_jacobian_time_variation, frame_placement, frame_velocity, gravity_torques,
+    nonlinear_effects, rnea, Data, FrameId, Model, RbdError, ReferenceFrame,
 };
 
 /// Number of random parameters the model strategy draws.
@@ -168,6 +168,15 @@ proptest! {
                 let col = Vector6::from_column_slice(jw.column(j).as_slice());
                 let err = (col - fd).norm() / (1.0 + col.norm());
                 prop_assert!(err < 1e-6, "{name} column {j}: {err}");
+            }
+            // frame_velocity is J v without J, in both reference frames.
+            let v: Vec<f64> = (0..nv).map(|k| p[k % p.len()] - 0.5).collect();
+            forward_kinematics(&model, &mut data, &q, Some(&v), None).unwrap();
+            for (reference, jac) in [(ReferenceFrame::LocalWorldAligned, &jw), (ReferenceFrame::Local, &jl)] {
+                let twist = frame_velocity(&model, &data, f, reference).unwrap();
+                let expected = jac * DVector::from_column_slice(&v);
+                let err = (twist - &expected).norm() / (1.0 + expected.norm());
+                prop_assert!(err < 1e-13, "{name} {reference:?} twist: {err}");
             }
             forward_kinematics(&model, &mut data, &q, None, None).unwrap();
             let r = frame_placement(&model, &data, f).rotation.to_rotation_matrix().into_inner();

@@ -108,6 +108,16 @@ impl<S: MechanicalSystem> MechanicalSystem for WithoutDerivatives<S> {
     fn gamma(&mut self, t: f64, q: &[f64], v: &[f64], gamma: &mut [f64]) -> EvalResult {
         self.0.gamma(t, q, v, gamma)
     }
+    fn constraint_residuals(
+        &mut self,
+        t: f64,
+        q: &[f64],
+        v: &[f64],
+        phi: &mut [f64],
+        velocity: &mut [f64],
+    ) -> Result<bool, crate::EvalError> {
+        self.0.constraint_residuals(t, q, v, phi, velocity)
+    }
 }
 
 /// Asserts that `(q, v)` of `system` at `t = 0` is consistent, `|Φ_k| < tol[0]` and

@@ -27,6 +27,12 @@ impl MechanicalWorkspace {
         check_len("v", v, self.n)?;
         check_len("phi", phi, self.m)?;
         check_len("velocity_residual", velocity_residual, self.m)?;
+        if system
+            .constraint_residuals(t, q, v, phi, velocity_residual)
+            .map_err(|e| callback_error("constraint_residuals", t, e))?
+        {
+            return Ok(());
+        }
         system
             .constraint(t, q, phi)
             .map_err(|e| callback_error("constraint", t, e))?;
