@@ -51,8 +51,29 @@ use crate::rnea_derivatives::{
 use crate::spatial::{force_cross, motion_cross, Se3};
 use crate::RbdError;
 
-/// `out = −a · b` (all nv × nv, column-major), column by column, skipping the zero entries of `b`.
+/// `out = −a · b` (all nv × nv, column-major). The entries of `b` between joints on different
+/// branches are exact zeros (Featherstone 2008, RBDA §6.5): a sparse `b` (a branched tree) is
+/// multiplied column by column skipping them, a dense one (a chain, or a tree of few branches)
+/// by faer's blocked SIMD product, several times faster per entry than the axpy loop.
 fn neg_product(a: &DMatrix<f64>, b: &DMatrix<f64>, out: &mut DMatrix<f64>) {
+    let n = a.nrows();
+    let nonzeros = b.iter().filter(|x| **x != 0.0).count();
+    if n >= DENSE_PRODUCT_MIN_DIM && nonzeros * DENSE_PRODUCT_DENSITY_DIVISOR > n * n {
+        faer::linalg::matmul::matmul(
+            faer::MatMut::from_column_major_slice_mut(out.as_mut_slice(), n, n),
+            faer::Accum::Replace,
+            faer::MatRef::from_column_major_slice(a.as_slice(), n, n),
+            faer::MatRef::from_column_major_slice(b.as_slice(), n, n),
+            -1.0,
+            faer::Par::Seq,
+        );
+        return;
+    }
+    neg_product_skipping_zeros(a, b, out);
+}
+
+/// `out = −a · b` by column axpys that skip the zero entries of `b`.
+fn neg_product_skipping_zeros(a: &DMatrix<f64>, b: &DMatrix<f64>, out: &mut DMatrix<f64>) {
     let n = a.nrows();
     let (a, b) = (a.as_slice(), b.as_slice());
     for (out_col, b_col) in out
@@ -60,8 +81,7 @@ fn neg_product(a: &DMatrix<f64>, b: &DMatrix<f64>, out: &mut DMatrix<f64>) {
         .chunks_exact_mut(n)
         .zip(b.chunks_exact(n))
     {
-        // column axpys (the rows are independent lanes); the entries of `b` between joints on
-        // different branches are exact zeros (Featherstone 2008, RBDA §6.5) and add nothing
+        // column axpys (the rows are independent lanes); the zeros of `b` add nothing
         out_col.fill(0.0);
         for (a_col, &bkc) in a.chunks_exact(n).zip(b_col) {
             if bkc != 0.0 {
@@ -72,6 +92,13 @@ fn neg_product(a: &DMatrix<f64>, b: &DMatrix<f64>, out: &mut DMatrix<f64>) {
         }
     }
 }
+
+/// Below this dimension the axpy loop of [`neg_product`] is as fast as the blocked product.
+const DENSE_PRODUCT_MIN_DIM: usize = 16;
+/// `b` counts as dense when more than `1 / DENSE_PRODUCT_DENSITY_DIVISOR` of its entries are
+/// non-zero (the blocked product does every entry, about 4× faster per entry on this kind of
+/// machine than the loop, which does only the non-zero ones).
+const DENSE_PRODUCT_DENSITY_DIVISOR: usize = 4;
 
 /// Steps 1–3 of the module documentation (no mimic joints: joint column = velocity index) into
 /// `ws`: `q̈` into `ddq`, `M⁻¹` into `ws.minv`, the forward pass of the RNEA derivatives at `q̈`.
@@ -295,4 +322,28 @@ pub fn aba_derivatives<'d>(
     neg_product(&ws.minv, &ws.dtau_dv, &mut ws.ddq_dv);
     let ws: &'d DerivativesWorkspace = ws;
     Ok((&ws.ddq_dq, &ws.ddq_dv, &ws.minv))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn blocked_and_zero_skipping_products_agree() {
+        let n = 2 * DENSE_PRODUCT_MIN_DIM;
+        let entry = |i: usize, j: usize| ((i * 7 + j * 13) % 17) as f64 / 17.0 - 0.5;
+        let a = DMatrix::from_fn(n, n, entry);
+        // dense enough for the blocked product, with the zero pattern of a tree
+        let b = DMatrix::from_fn(
+            n,
+            n,
+            |i, j| if (i + j) % 5 == 0 { 0.0 } else { entry(j, i) },
+        );
+        let (mut blocked, mut skipping) = (DMatrix::zeros(n, n), DMatrix::zeros(n, n));
+        neg_product(&a, &b, &mut blocked);
+        neg_product_skipping_zeros(&a, &b, &mut skipping);
+        let exact = -(&a * &b);
+        assert!((&blocked - &exact).amax() <= 1e-14 * exact.amax());
+        assert!((&skipping - &exact).amax() <= 1e-14 * exact.amax());
+    }
 }

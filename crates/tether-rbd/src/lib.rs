@@ -43,6 +43,9 @@
 //!   ([`frame_kinematics_derivatives`], with `∂(Jᵀ W)/∂q`); no second derivatives of the
 //!   dynamics, no derivatives of frame placements in other reference frames; external forces in
 //!   [`rnea_derivatives_with_external_forces`] only.
+//! - No allocation after [`Data::new`], except one: [`aba_derivatives`] on a model of nv ≥ 16
+//!   with a dense `∂τ/∂q` (a chain) multiplies by faer's blocked product, which allocates a
+//!   thread-local packing buffer at its first call on a thread.
 //! - Planar, spherical and floating joints inside the tree are rejected with a typed error.
 //! - Lookups by an id that did not come from this model (e.g. `BodyId(99)`) panic; ids from
 //!   [`Model::frame_id`] / [`Model::body_id`] are always valid.

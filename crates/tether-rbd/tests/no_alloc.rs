@@ -1,7 +1,10 @@
 //! After `Data::new`, the core algorithms, the derivatives of the dynamics (and
 //! `Model::integrate_to`) allocate nothing: a counting global allocator (this test binary only)
-//! must see zero allocations across a loop of calls, on a tree with a free-flyer root and on one
-//! with a mimic joint (the Cholesky fallbacks of ABA and of its derivatives).
+//! must see zero allocations across a loop of calls, on a tree with a free-flyer root, on one
+//! with a mimic joint (the Cholesky fallbacks of ABA and of its derivatives) and on a 20-joint
+//! chain, whose ABA derivatives use faer's blocked product: that product allocates a
+//! thread-local packing buffer once, at its first call on a thread, so the chain is counted
+//! after one call.
 
 use nalgebra::Vector6;
 use nalgebra::{DMatrix, Isometry3, Matrix3, Translation3, UnitQuaternion, Vector3};
@@ -105,7 +108,46 @@ fn model(free_flyer: bool, mimic: bool) -> Model {
     b.build().unwrap()
 }
 
+/// A chain of `n` revolute joints with the frame `tool` at its tip: ∂τ/∂q is dense, so
+/// `aba_derivatives` takes the blocked matrix product for `n` ≥ 16.
+fn chain(n: usize) -> Model {
+    let mut b = ModelBuilder::new("chain");
+    let inertia = Inertia::new(
+        0.7,
+        Vector3::new(0.05, 0.0, 0.0),
+        Matrix3::from_diagonal(&Vector3::new(0.01, 0.02, 0.02)),
+    );
+    let step = Isometry3::from_parts(
+        Translation3::new(0.1, 0.0, 0.0),
+        UnitQuaternion::from_euler_angles(0.2, -0.1, 0.3),
+    );
+    let mut parent = BodyId(0);
+    for k in 0..n {
+        parent = b
+            .add_body(
+                parent,
+                &format!("j{k}"),
+                JointKind::Revolute {
+                    axis: Vector3::z_axis(),
+                },
+                step,
+                inertia,
+                &format!("b{k}"),
+            )
+            .unwrap();
+    }
+    b.add_frame("tool", parent, step, FrameKind::Operational)
+        .unwrap();
+    b.build().unwrap()
+}
+
 fn run(model: &Model) {
+    run_with_warm_up(model, false);
+}
+
+/// With `warm_up`, one call of `aba_derivatives` before counting: its blocked product (faer's)
+/// allocates a thread-local packing buffer at its first call on a thread.
+fn run_with_warm_up(model: &Model, warm_up: bool) {
     let nv = model.nv();
     let mut q: Vec<f64> = (0..model.nq()).map(|k| 0.1 * k as f64).collect();
     if model.nq() != nv {
@@ -120,6 +162,9 @@ fn run(model: &Model) {
     let mut checksum = 0.0;
     let mut q_next = vec![0.0; model.nq()];
     let fext = vec![Vector6::new(0.1, -0.2, 0.3, 0.01, 0.02, -0.03); model.nbodies() + 1];
+    if warm_up {
+        aba_derivatives(model, &mut data, &q, &v, &a).unwrap();
+    }
     let before = allocations();
     for _ in 0..50 {
         model.integrate_to(&q, &v, 1e-3, &mut q_next).unwrap();
@@ -184,4 +229,5 @@ fn core_algorithms_allocate_nothing_after_data_new() {
     run(&model(true, false));
     run(&model(false, true));
     run(&model(true, true));
+    run_with_warm_up(&chain(20), true);
 }
