@@ -33,7 +33,9 @@ against finite differences instead (crates/tether-rbd/tests/derivative_propertie
 Models: models/puma560.urdf, planar2.urdf, planar3.urdf, panda.urdf; the PUMA on a 25 kg
 pedestal with a free-flyer root (PEDESTAL_URDF below, written next to the JSON: a free flyer on
 the bundled massless root link would make M singular); and mimic_arm.urdf (committed next to the
-JSON), a small test arm with two mimic joints, read with Pinocchio's mimic=True.
+JSON), a small test arm with two mimic joints, read with Pinocchio's mimic=True; and
+models/humanoid.urdf (31 revolute joints in a tree on a free-flyer root, nv = 37; 6 states, see
+STATES below).
 
 Each state holds ``q``, ``v``, ``a``, ``tau`` and the keys above, which are exactly those of each
 entry of ``results`` printed by
@@ -99,7 +101,12 @@ MODELS = [
     ("panda", "models/panda.urdf", "ee", False, 7007),
     ("puma560_free_flyer", PEDESTAL_REL, "tool", True, 5602),
     ("mimic_arm", "crates/tether-rbd/tests/data/pinocchio/mimic_arm.urdf", "tcp", False, 4004),
+    ("humanoid", "models/humanoid.urdf", "l_palm", True, 3737),
 ]
+
+# States of the models whose files would be large at the default count (nv = 37: about 170 kB
+# per state); every other model gets --states.
+STATES = {"humanoid": 6}
 
 V_RANGE = 2.0
 A_RANGE = 4.0
@@ -275,7 +282,8 @@ def main():
     args.out.mkdir(parents=True, exist_ok=True)
     write_pedestal_urdf(args.out)
     for name, urdf_rel, frame, free_flyer, seed in MODELS:
-        header, states = generate(name, urdf_rel, frame, free_flyer, seed, args.states, args.out)
+        n_states = STATES.get(name, args.states)
+        header, states = generate(name, urdf_rel, frame, free_flyer, seed, n_states, args.out)
         path = args.out / f"{name}.json"
         write(path, header, states)
         print(f"{path}: nq = {header['nq']}, nv = {header['nv']}, {len(states)} states")

@@ -43,13 +43,14 @@ const THROUGH_INVERSE: [&str; 3] = ["aba_dq", "aba_dv", "aba_dtau"];
 /// Relative tolerance between the committed and regenerated reference data.
 const REGENERATION_TOLERANCE: f64 = 1e-12;
 /// The files the script writes (one per entry of its `MODELS`).
-const MODELS: [&str; 6] = [
+const MODELS: [&str; 7] = [
     "puma560",
     "planar2",
     "planar3",
     "panda",
     "puma560_free_flyer",
     "mimic_arm",
+    "humanoid",
 ];
 /// The quantities compared, keys of each state (the last five, the derivatives, are absent from
 /// the states of a model with mimic joints: Pinocchio 4.1 rejects mimic joints there).
@@ -244,7 +245,13 @@ fn every_bundled_model_agrees_with_pinocchio() {
         }
         let frame = file["frame"].as_str().unwrap();
         let states = file["states"].as_array().unwrap();
-        assert!(states.len() >= 50, "{name}: only {} states", states.len());
+        // The script's STATES: fewer states for the humanoid (nv = 37), 50 for the others.
+        let min_states = if name == "humanoid" { 6 } else { 50 };
+        assert!(
+            states.len() >= min_states,
+            "{name}: only {} states",
+            states.len()
+        );
         // Worst relative deviation per quantity over all states, for the message.
         let mut worst = [0.0_f64; QUANTITIES.len()];
         let mimic = has_mimic(&model);
