@@ -795,11 +795,12 @@ impl<U: TorqueInput> MechanicalSystem for DescriptorSystem<U> {
         w: &[f64],
         out: MatMut<'_, f64>,
     ) -> EvalResult {
-        let c = self.with_stack((t, q), |s, model, rbd, c, _| {
-            s.jacobian_product_derivative(model, rbd, c, t, q, w)
-        })?;
-        copy_into(c.jacobian_product_dq(), out);
-        Ok(())
+        self.product_derivative(
+            (t, q, w),
+            ConstraintStack::jacobian_product_derivative,
+            ConstraintData::jacobian_product_dq,
+            out,
+        )
     }
 
     fn constraint_jacobian_transpose_product_derivative(
@@ -809,11 +810,12 @@ impl<U: TorqueInput> MechanicalSystem for DescriptorSystem<U> {
         mu: &[f64],
         out: MatMut<'_, f64>,
     ) -> EvalResult {
-        let c = self.with_stack((t, q), |s, model, rbd, c, _| {
-            s.jacobian_transpose_product_derivative(model, rbd, c, t, q, mu)
-        })?;
-        copy_into(c.jacobian_transpose_product_dq(), out);
-        Ok(())
+        self.product_derivative(
+            (t, q, mu),
+            ConstraintStack::jacobian_transpose_product_derivative,
+            ConstraintData::jacobian_transpose_product_dq,
+            out,
+        )
     }
 
     fn gamma_jacobians(

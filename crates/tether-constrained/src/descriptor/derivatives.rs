@@ -14,11 +14,25 @@
 //! Allocation: none (every buffer is in the [`DescriptorData`]).
 
 use faer::MatMut;
-use tether_dae::EvalError;
+use nalgebra::DMatrix;
+use tether_dae::{EvalError, EvalResult};
 use tether_rbd::{rnea_derivatives, Data, Model};
 
-use super::{eval_err, DescriptorData, DescriptorSystem, TorqueInput};
+use super::{copy_into, eval_err, DescriptorData, DescriptorSystem, TorqueInput};
 use crate::{ConstrainedError, ConstraintData, ConstraintStack};
+
+/// A stack derivative method of a product with a vector `x` at `(t, q)`:
+/// [`ConstraintStack::jacobian_product_derivative`] (`x = w`) or
+/// [`ConstraintStack::jacobian_transpose_product_derivative`] (`x = μ`).
+type ProductDerivative = for<'d> fn(
+    &ConstraintStack,
+    &Model,
+    &mut Data,
+    &'d mut ConstraintData,
+    f64,
+    &[f64],
+    &[f64],
+) -> Result<&'d ConstraintData, ConstrainedError>;
 
 impl<U: TorqueInput> DescriptorSystem<U> {
     /// Writes `∂f/∂q`, `∂f/∂v` of `f = τ − h` (module documentation).
@@ -104,6 +118,22 @@ impl<U: TorqueInput> DescriptorSystem<U> {
         let c = f(stack, model, rbd, constraints, zero_v.as_slice()).map_err(eval_err)?;
         self.positions_at.set(t, q);
         Ok(c)
+    }
+
+    /// Runs the stack product derivative `method` with `x` at `(t, q)` ([`Self::with_stack`])
+    /// and copies its block `block` of the constraint data into `out`.
+    pub(super) fn product_derivative(
+        &mut self,
+        (t, q, x): (f64, &[f64], &[f64]),
+        method: ProductDerivative,
+        block: fn(&ConstraintData) -> &DMatrix<f64>,
+        out: MatMut<'_, f64>,
+    ) -> EvalResult {
+        let c = self.with_stack((t, q), |s, model, rbd, c, _| {
+            method(s, model, rbd, c, t, q, x)
+        })?;
+        copy_into(block(c), out);
+        Ok(())
     }
 
     /// [`crate::ConstraintStack::evaluate_derivatives`] at `(t, q, v)` (`v = None`: zero) into
