@@ -3,7 +3,10 @@
 //! central differences at random states, no allocation, no analytic Jacobian without the
 //! derivatives of the input or of a constraint, and typed errors.
 
-use tether_test_support::{allocations, CountingAllocator};
+mod support;
+
+use support::{assert_jacobian_allocates_nothing, constrained_error, PUMA_URDF};
+use tether_test_support::CountingAllocator;
 
 #[global_allocator]
 static GLOBAL: CountingAllocator = CountingAllocator;
@@ -14,7 +17,7 @@ use tether_constrained::{
     ConstrainedError, ConstraintRow, ConstraintStack, CoordinateChoice, HeldTorque,
     HolonomicConstraint, McClamrochPartition, PartitionOde, PartitionOptions, TorqueInput,
 };
-use tether_dae::{DaeError, EvalError, OdeSystem};
+use tether_dae::{DaeError, OdeSystem};
 use tether_rbd::{forward_kinematics, frame_placement, Data, Model};
 
 /// The circle as a cylinder of radius 0.6 m about the joint axis (world y).
@@ -77,11 +80,6 @@ fn arm_ode(velocity_terms: bool, tau: [f64; 2]) -> PartitionOde<HeldTorque> {
     )
 }
 
-fn constrained_error(e: &EvalError) -> &ConstrainedError {
-    e.downcast_ref::<ConstrainedError>()
-        .expect("a ConstrainedError")
-}
-
 fn jacobian_2x2(ode: &mut PartitionOde<HeldTorque>, t: f64, y: &[f64]) -> [[f64; 2]; 2] {
     let mut jac = faer::Mat::<f64>::zeros(2, 2);
     ode.jacobian(t, y, jac.as_mut()).unwrap();
@@ -132,21 +130,14 @@ fn jacobian_allocates_nothing_after_construction() {
     let mut ode = arm_ode(true, [3.0, -1.0]);
     let y = [0.4, 1.3];
     let mut jac = faer::Mat::<f64>::zeros(2, 2);
-    for count in [false, true] {
-        let before = allocations();
-        ode.jacobian(0.2, &y, jac.as_mut()).unwrap();
-        if count {
-            assert_eq!(allocations() - before, 0, "the Jacobian allocated");
-        }
-    }
+    assert_jacobian_allocates_nothing(&mut ode, 0.2, &y, &mut jac);
     assert_eq!((jac[(0, 0)], jac[(0, 1)]), (0.0, 1.0));
 }
 
 /// The PUMA with its tool point on a wall (m = 1, k = 5): six joints, a curved manifold.
 #[test]
 fn puma_jacobian_allocates_nothing_after_construction() {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/puma560.urdf");
-    let model = Model::from_urdf_file(path).unwrap();
+    let model = Model::from_urdf_file(PUMA_URDF).unwrap();
     let q = [0.3, 0.6, -2.9, 0.4, 0.9, -0.5];
     let v = [0.4, -0.3, 0.5, 0.7, -0.6, 0.9];
     let mut rbd = Data::new(&model);
@@ -163,13 +154,7 @@ fn puma_jacobian_allocates_nothing_after_construction() {
     assert!(ode.has_jacobian());
     let y = ode.state_from_joints(&q, &v).unwrap();
     let mut jac = faer::Mat::<f64>::zeros(10, 10);
-    for count in [false, true] {
-        let before = allocations();
-        ode.jacobian(0.1, &y, jac.as_mut()).unwrap();
-        if count {
-            assert_eq!(allocations() - before, 0, "the Jacobian allocated");
-        }
-    }
+    assert_jacobian_allocates_nothing(&mut ode, 0.1, &y, &mut jac);
     assert!((0..10).all(|i| (0..10).all(|j| jac[(i, j)].is_finite())));
     assert_eq!(jac[(0, 5)], 1.0);
 }

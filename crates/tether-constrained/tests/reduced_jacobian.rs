@@ -2,7 +2,10 @@
 //! for a state-dependent torque. What it saves the BDF on the peg-in-hole task of Tahboub et
 //! al. 1991 is in the reproduction (rows `bdf` and `bdf_fd`, `tests/tests/reproduce_full_length.rs`).
 
-use tether_test_support::{allocations, CountingAllocator};
+mod support;
+
+use support::{assert_jacobian_allocates_nothing, constrained_error, PUMA_URDF};
+use tether_test_support::CountingAllocator;
 
 #[global_allocator]
 static GLOBAL: CountingAllocator = CountingAllocator;
@@ -13,12 +16,11 @@ use nalgebra::DVector;
 use tether_constrained::{
     ConstrainedError, HeldTorque, ReducedOptions, ReducedSystem, ReducedTaskModel, TaskFrame,
 };
-use tether_dae::{EvalError, OdeSystem};
+use tether_dae::OdeSystem;
 use tether_rbd::Model;
 
 fn puma() -> Arc<Model> {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/puma560.urdf");
-    Arc::new(Model::from_urdf_file(path).unwrap())
+    Arc::new(Model::from_urdf_file(PUMA_URDF).unwrap())
 }
 
 /// The reduced peg model on the PUMA's tool, driven by `input`.
@@ -32,11 +34,6 @@ fn peg_system<U: tether_constrained::TorqueInput>(
         .system(input)
 }
 
-fn constrained_error(e: &EvalError) -> &ConstrainedError {
-    e.downcast_ref::<ConstrainedError>()
-        .expect("a ConstrainedError")
-}
-
 #[test]
 fn jacobian_allocates_nothing() {
     let model = puma();
@@ -47,13 +44,7 @@ fn jacobian_allocates_nothing() {
         0.3, 0.6, -2.9, 0.4, 0.9, -0.5, 0.4, -0.3, 0.5, 0.7, -0.6, 0.9,
     ];
     let mut jac = faer::Mat::<f64>::zeros(12, 12);
-    for count in [false, true] {
-        let before = allocations();
-        ode.jacobian(0.1, &y, jac.as_mut()).unwrap();
-        if count {
-            assert_eq!(allocations() - before, 0, "the Jacobian allocated");
-        }
-    }
+    assert_jacobian_allocates_nothing(&mut ode, 0.1, &y, &mut jac);
     for i in 0..6 {
         assert_eq!(jac[(i, i + 6)], 1.0);
         assert_eq!(jac[(i, i)], 0.0);
