@@ -660,6 +660,31 @@ impl<U: TorqueInput> DescriptorSystem<U> {
         }
         Ok(&self.data.constraints)
     }
+
+    /// Writes Φ at `(t, q)` into `phi` from the residual evaluation `evaluate` (Φ and Φ_t only,
+    /// so the position cache stays valid at `(t, q)`; at another point G goes stale).
+    fn residual(
+        &mut self,
+        (t, q): (f64, &[f64]),
+        phi: &mut [f64],
+        evaluate: impl for<'d> FnOnce(
+            &ConstraintStack,
+            &Model,
+            &mut Data,
+            &'d mut ConstraintData,
+        ) -> Result<&'d DVector<f64>, ConstrainedError>,
+    ) -> EvalResult {
+        if !self.positions_at.holds(t, q) {
+            self.positions_at.valid = false;
+        }
+        let DescriptorData {
+            rbd, constraints, ..
+        } = &mut self.data;
+        let d = &self.descriptor;
+        let residual = evaluate(&d.stack, &d.model, rbd, constraints).map_err(eval_err)?;
+        phi.copy_from_slice(residual.as_slice());
+        Ok(())
+    }
 }
 
 impl<U: TorqueInput> MechanicalSystem for DescriptorSystem<U> {
@@ -700,20 +725,9 @@ impl<U: TorqueInput> MechanicalSystem for DescriptorSystem<U> {
     }
 
     fn constraint(&mut self, t: f64, q: &[f64], phi: &mut [f64]) -> EvalResult {
-        // Φ and Φ_t at the point the data hold keep them consistent; elsewhere G goes stale.
-        if !self.positions_at.holds(t, q) {
-            self.positions_at.valid = false;
-        }
-        let DescriptorData {
-            rbd, constraints, ..
-        } = &mut self.data;
-        let d = &self.descriptor;
-        let residual = d
-            .stack
-            .evaluate_residual(&d.model, rbd, constraints, t, q)
-            .map_err(eval_err)?;
-        phi.copy_from_slice(residual.as_slice());
-        Ok(())
+        self.residual((t, q), phi, |s, model, rbd, c| {
+            s.evaluate_residual(model, rbd, c, t, q)
+        })
     }
 
     fn constraint_residuals(
@@ -724,19 +738,9 @@ impl<U: TorqueInput> MechanicalSystem for DescriptorSystem<U> {
         phi: &mut [f64],
         velocity: &mut [f64],
     ) -> Result<bool, EvalError> {
-        // As in `constraint`: only G at another point goes stale.
-        if !self.positions_at.holds(t, q) {
-            self.positions_at.valid = false;
-        }
-        let DescriptorData {
-            rbd, constraints, ..
-        } = &mut self.data;
-        let d = &self.descriptor;
-        let residual = d
-            .stack
-            .evaluate_velocity_residual(&d.model, rbd, constraints, t, q, v, velocity)
-            .map_err(eval_err)?;
-        phi.copy_from_slice(residual.as_slice());
+        self.residual((t, q), phi, |s, model, rbd, c| {
+            s.evaluate_velocity_residual(model, rbd, c, t, q, v, velocity)
+        })?;
         Ok(true)
     }
 
