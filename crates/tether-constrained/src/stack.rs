@@ -525,8 +525,15 @@ pub(crate) mod tests {
     use crate::test_models::{generic_state, puma};
     use nalgebra::{DVector, Isometry3, Translation3, UnitQuaternion, Vector3};
 
+    /// A stack on `model` of [`every_family`].
+    pub(super) fn every_family_stack(model: &Model) -> ConstraintStack {
+        let mut stack = ConstraintStack::new(model);
+        stack.extend(model, every_family()).unwrap();
+        stack
+    }
+
     /// Every family once, with parameters that put the PUMA's tool near (not on) each.
-    pub(super) fn every_family() -> Vec<Box<dyn HolonomicConstraint>> {
+    fn every_family() -> Vec<Box<dyn HolonomicConstraint>> {
         let axis = Isometry3::from_parts(
             Translation3::new(0.05, -0.02, 0.1),
             UnitQuaternion::from_euler_angles(0.2, -0.1, 0.4),
@@ -622,8 +629,7 @@ pub(crate) mod tests {
     #[test]
     fn every_constraint_family_matches_finite_differences_on_the_puma() {
         let model = puma();
-        let mut stack = ConstraintStack::new(&model);
-        stack.extend(&model, every_family()).unwrap();
+        let stack = every_family_stack(&model);
         assert_eq!(stack.dim(), 10);
         let (eg, egamma) = fd_errors(&stack, &model);
         println!("G error {eg:e}, gamma error {egamma:e}");
@@ -634,8 +640,7 @@ pub(crate) mod tests {
     #[test]
     fn residual_and_jacobian_evaluations_match_the_full_one() {
         let model = puma();
-        let mut stack = ConstraintStack::new(&model);
-        stack.extend(&model, every_family()).unwrap();
+        let stack = every_family_stack(&model);
         let (q, v, _) = generic_state();
         let mut data = Data::new(&model);
         let mut full = stack.data();
@@ -716,8 +721,7 @@ pub(crate) mod tests {
             a in proptest::array::uniform6(-1.0f64..1.0),
         ) {
             let model = puma();
-            let mut stack = ConstraintStack::new(&model);
-            stack.extend(&model, every_family()).unwrap();
+            let stack = every_family_stack(&model);
             let (q0, _, _) = generic_state();
             let q: [f64; 6] = std::array::from_fn(|i| q0[i] + dq[i]);
             let (eg, egamma) = fd_errors_at(&stack, &model, q, v, a);

@@ -362,10 +362,7 @@ mod tests {
     #[test]
     fn every_family_in_one_stack_matches_finite_differences() {
         let model = puma();
-        let mut stack = ConstraintStack::new(&model);
-        stack
-            .extend(&model, super::super::tests::every_family())
-            .unwrap();
+        let stack = super::super::tests::every_family_stack(&model);
         let (q, v, a) = generic_state();
         let mu: Vec<f64> = (0..stack.dim()).map(|i| 0.3 * i as f64 - 1.0).collect();
         let (dev, asym) = deviations(&stack, &q, &v, &a, &mu);
