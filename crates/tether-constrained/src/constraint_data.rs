@@ -20,6 +20,7 @@ use crate::ConstrainedError;
 pub struct ConstraintData {
     nv: usize,
     row_frame: Vec<usize>,
+    row_second_frame: Vec<Option<usize>>,
     buffers: Buffers,
 }
 
@@ -32,6 +33,8 @@ pub(crate) struct Buffers {
     pub(crate) twists: Vec<Vector6<f64>>,
     pub(crate) biases: Vec<Vector6<f64>>,
     pub(crate) rows: Vec<ConstraintRow>,
+    /// Per row: the frame-b half of a loop row (gradient `c_b`, drift `d_b`); zero otherwise.
+    pub(crate) second_rows: Vec<ConstraintRow>,
     pub(crate) residual: DVector<f64>,
     pub(crate) time_derivative: DVector<f64>,
     pub(crate) jacobian: DMatrix<f64>,
@@ -63,6 +66,7 @@ impl ConstraintData {
         Self {
             nv,
             row_frame: stack.row_frames().to_vec(),
+            row_second_frame: stack.row_second_frames().to_vec(),
             buffers: Buffers {
                 zero_acceleration: DVector::zeros(nv),
                 jacobians: vec![DMatrix::zeros(6, nv); frames],
@@ -70,6 +74,7 @@ impl ConstraintData {
                 twists: vec![Vector6::zeros(); frames],
                 biases: vec![Vector6::zeros(); frames],
                 rows: vec![ConstraintRow::zero(); m],
+                second_rows: vec![ConstraintRow::zero(); m],
                 residual: DVector::zeros(m),
                 time_derivative: DVector::zeros(m),
                 jacobian: DMatrix::zeros(m, nv),
@@ -93,6 +98,9 @@ impl ConstraintData {
     }
     pub(crate) fn row_frames(&self) -> &[usize] {
         &self.row_frame
+    }
+    pub(crate) fn row_second_frames(&self) -> &[Option<usize>] {
+        &self.row_second_frame
     }
     pub(crate) fn nv(&self) -> usize {
         self.nv
@@ -138,9 +146,15 @@ impl ConstraintData {
     pub fn jacobian_transpose_product_dq(&self) -> &DMatrix<f64> {
         &self.buffers.derivatives.jacobian_transpose_product_dq
     }
-    /// The evaluated rows (residual, gradient c_i, drift).
+    /// The evaluated rows (residual, gradient c_i, drift). For a loop-closure row this is the
+    /// frame-a half (`Φ_i`, `c_a`, `d_a`); the frame-b half is in [`Self::loop_halves`].
     pub fn rows(&self) -> &[ConstraintRow] {
         &self.buffers.rows
+    }
+    /// Per row, the frame-b half of a loop-closure row (gradient `c_b`, drift `d_b`, residual
+    /// zero); a zero row for the other rows.
+    pub fn loop_halves(&self) -> &[ConstraintRow] {
+        &self.buffers.second_rows
     }
 
     /// The slot index, or `UnknownFrameSlot`.
@@ -178,8 +192,9 @@ impl ConstraintData {
         Ok(&self.buffers.placements[self.slot(slot)?])
     }
 
-    /// The 6 × m matrix `C_f` whose column i is `c_i` for rows on frame `slot` and zero
-    /// otherwise, so that the wrench on the frame is `C_f λ`.
+    /// The 6 × m matrix `C_f` whose column i is `c_i` for rows on frame `slot` (the half on
+    /// that frame for a loop-closure row) and zero otherwise, so that the wrench on the frame
+    /// is `C_f λ`.
     ///
     /// # Errors
     /// [`ConstrainedError::UnknownFrameSlot`] for a slot of another stack.
@@ -189,6 +204,10 @@ impl ConstraintData {
         for (i, row) in self.buffers.rows.iter().enumerate() {
             if self.row_frame[i] == slot {
                 c.column_mut(i).copy_from(&row.gradient);
+            }
+            if self.row_second_frame[i] == Some(slot) {
+                c.column_mut(i)
+                    .copy_from(&self.buffers.second_rows[i].gradient);
             }
         }
         Ok(c)
@@ -218,6 +237,9 @@ impl ConstraintData {
         for (i, row) in self.buffers.rows.iter().enumerate() {
             if self.row_frame[i] == slot {
                 w += row.gradient * lambda[i];
+            }
+            if self.row_second_frame[i] == Some(slot) {
+                w += self.buffers.second_rows[i].gradient * lambda[i];
             }
         }
         Ok(w)

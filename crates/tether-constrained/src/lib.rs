@@ -105,6 +105,7 @@ mod descriptor;
 mod desired;
 mod error;
 mod frame_kinematics;
+mod loop_closure;
 mod partition;
 mod partition_jacobian;
 mod partition_ode;
@@ -126,6 +127,7 @@ pub use descriptor::{
 pub use desired::{DesiredTrajectory, TaskMotion};
 pub use error::ConstrainedError;
 pub use frame_kinematics::frame_kinematics;
+pub use loop_closure::{LoopClosure, LoopKind};
 pub use partition::{
     CoordinateChoice, McClamrochPartition, PartitionData, PartitionOptions, PartitionSolution,
     PartitionTerms,

@@ -14,6 +14,18 @@
 //! the frame origin, moment; world axes) the constraints exert on frame f
 //! ([`crate::ConstraintData::wrench_on_frame`]).
 //!
+//! Loop closures ([`crate::LoopClosure`], [`ConstraintStack::push_loop`]) are rows on two frames
+//! a and b: each row has one half per frame (`c_a`, `d_a` and `c_b`, `d_b`), and
+//!
+//! ```text
+//! G_i = c_aᵀ J_a + c_bᵀ J_b,    γ_i = −c_aᵀ (J̇_a q̇) − c_bᵀ (J̇_b q̇) − d_a − d_b
+//! ```
+//!
+//! in every evaluation path; the wrench of a loop row acts on both frames (`c_a λ_i` on a,
+//! `c_b λ_i` on b). A stack holding a loop has no second-order derivatives
+//! ([`ConstraintStack::has_derivatives`] is false; the derivative methods return
+//! [`ConstrainedError::DerivativesNotProvided`]).
+//!
 //! Rank check: a column-pivoted QR of `Gᵀ` (faer); rows whose pivot falls below
 //! `rank_tolerance · |R₀₀|` are reported by name ([`ConstrainedError::DependentRows`]).
 //!
@@ -39,8 +51,9 @@ use tether_rbd::{
 
 mod derivatives;
 
-use crate::constraint::HolonomicConstraint;
+use crate::constraint::{ConstraintRow, HolonomicConstraint};
 use crate::constraint_data::ConstraintData;
+use crate::loop_closure::{evaluate_rows, LoopClosure, Side};
 use crate::ConstrainedError;
 
 /// Default relative pivot tolerance of [`ConstraintStack::check_rank`].
@@ -58,6 +71,15 @@ impl FrameSlot {
     }
 }
 
+/// A loop closure of a stack: its frame slots, row axes and rows.
+#[derive(Debug)]
+struct LoopEntry {
+    closure: LoopClosure,
+    axes: [nalgebra::Vector3<f64>; 3],
+    slots: (usize, usize),
+    rows: std::ops::Range<usize>,
+}
+
 /// Holonomic constraints on frames of one model: the description, immutable once shared.
 #[derive(Debug)]
 pub struct ConstraintStack {
@@ -66,9 +88,12 @@ pub struct ConstraintStack {
     model_frames: usize,
     constraints: Vec<Box<dyn HolonomicConstraint>>,
     constraint_frame: Vec<usize>,
+    constraint_row0: Vec<usize>,
+    loops: Vec<LoopEntry>,
     frames: Vec<FrameId>,
     row_names: Vec<String>,
     row_frame: Vec<usize>,
+    row_second_frame: Vec<Option<usize>>,
     frame_derivatives: FrameDerivatives,
 }
 
@@ -81,9 +106,12 @@ impl ConstraintStack {
             model_frames: model.frames().len(),
             constraints: Vec::new(),
             constraint_frame: Vec::new(),
+            constraint_row0: Vec::new(),
+            loops: Vec::new(),
             frames: Vec::new(),
             row_names: Vec::new(),
             row_frame: Vec::new(),
+            row_second_frame: Vec::new(),
             frame_derivatives: FrameDerivatives::new(model),
         }
     }
@@ -100,20 +128,105 @@ impl ConstraintStack {
     ) -> Result<&mut Self, ConstrainedError> {
         self.check_model(model)?;
         let frame = model.frame_id(constraint.frame_name())?;
-        let slot = match self.frames.iter().position(|f| *f == frame) {
+        let slot = self.slot_for(frame);
+        self.constraint_row0.push(self.dim());
+        for r in 0..constraint.dim() {
+            self.row_names.push(constraint.row_name(r));
+            self.row_frame.push(slot);
+            self.row_second_frame.push(None);
+        }
+        self.constraint_frame.push(slot);
+        self.constraints.push(constraint);
+        Ok(self)
+    }
+
+    /// The slot of `frame`, added if the stack has none yet.
+    fn slot_for(&mut self, frame: FrameId) -> usize {
+        match self.frames.iter().position(|f| *f == frame) {
             Some(s) => s,
             None => {
                 self.frames.push(frame);
                 self.frames.len() - 1
             }
-        };
-        for r in 0..constraint.dim() {
-            self.row_names.push(constraint.row_name(r));
-            self.row_frame.push(slot);
         }
-        self.constraint_frame.push(slot);
-        self.constraints.push(constraint);
+    }
+
+    /// Appends a loop closure between two frames of `model` ([`LoopClosure`]); its frames get
+    /// slots as needed. Its rows follow the rows pushed so far.
+    ///
+    /// # Errors
+    /// [`ConstrainedError::ModelMismatch`] for another model; [`ConstrainedError::Rbd`]
+    /// (`UnknownName`) for an unknown frame; [`ConstrainedError::InvalidConstraint`] when both
+    /// frames are the same, an offset is not finite or a planar normal is zero or not finite.
+    /// On error the stack is unchanged.
+    pub fn push_loop(
+        &mut self,
+        model: &Model,
+        closure: LoopClosure,
+    ) -> Result<&mut Self, ConstrainedError> {
+        self.check_model(model)?;
+        let axes = closure.row_axes()?;
+        let frame_a = model.frame_id(&closure.frame_a)?;
+        let frame_b = model.frame_id(&closure.frame_b)?;
+        if frame_a == frame_b {
+            return Err(ConstrainedError::InvalidConstraint {
+                name: closure.name.clone(),
+                reason: "frame_a and frame_b are the same frame".into(),
+            });
+        }
+        let slots = (self.slot_for(frame_a), self.slot_for(frame_b));
+        let rows = self.dim()..self.dim() + closure.dim();
+        for r in 0..closure.dim() {
+            self.row_names.push(closure.row_name(r));
+            self.row_frame.push(slots.0);
+            self.row_second_frame.push(Some(slots.1));
+        }
+        self.loops.push(LoopEntry {
+            closure,
+            axes,
+            slots,
+            rows,
+        });
         Ok(self)
+    }
+
+    /// The loop closures of the stack, in push order.
+    pub fn loop_closures(&self) -> impl Iterator<Item = &LoopClosure> + '_ {
+        self.loops.iter().map(|l| &l.closure)
+    }
+
+    /// The first loop closure, if any (the reason a stack has no derivatives).
+    pub(crate) fn first_loop(&self) -> Option<&LoopClosure> {
+        self.loops.first().map(|l| &l.closure)
+    }
+
+    /// Evaluates every loop closure's rows for the frame `placements` and `twists`: the a
+    /// halves (with the residual) into `rows`, the b halves into `second`.
+    fn evaluate_loops(
+        &self,
+        placements: &[nalgebra::Isometry3<f64>],
+        twists: &[nalgebra::Vector6<f64>],
+        rows: &mut [ConstraintRow],
+        second: &mut [ConstraintRow],
+    ) {
+        for l in &self.loops {
+            let (a, b) = l.slots;
+            evaluate_rows(
+                &l.axes,
+                Side {
+                    pose: &placements[a],
+                    twist: &twists[a],
+                    offset: &l.closure.offset_a,
+                },
+                Side {
+                    pose: &placements[b],
+                    twist: &twists[b],
+                    offset: &l.closure.offset_b,
+                },
+                &mut rows[l.rows.clone()],
+                &mut second[l.rows.clone()],
+            );
+        }
     }
 
     /// Appends several constraints (e.g. [`crate::constraints::peg_in_hole`]).
@@ -162,9 +275,14 @@ impl ConstraintStack {
         &self.frame_derivatives
     }
 
-    /// The frame slot of every row, in order.
+    /// The frame slot of every row, in order (frame a for a loop row).
     pub(crate) fn row_frames(&self) -> &[usize] {
         &self.row_frame
+    }
+
+    /// The second frame slot of every row: frame b for a loop row, `None` otherwise.
+    pub(crate) fn row_second_frames(&self) -> &[Option<usize>] {
+        &self.row_second_frame
     }
 
     /// Every frame slot with its frame.
@@ -211,7 +329,10 @@ impl ConstraintStack {
 
     /// `DimensionMismatch` unless `out` was made for a stack of this shape.
     fn check_data(&self, out: &ConstraintData) -> Result<(), ConstrainedError> {
-        if out.row_frames() != self.row_frame.as_slice() || out.nv() != self.nv {
+        if out.row_frames() != self.row_frame.as_slice()
+            || out.row_second_frames() != self.row_second_frame.as_slice()
+            || out.nv() != self.nv
+        {
             return Err(ConstrainedError::DimensionMismatch {
                 what: "constraint data rows (data of another stack)",
                 expected: self.dim(),
@@ -308,6 +429,7 @@ impl ConstraintStack {
         for (c, slot, rows) in self.constraint_rows() {
             c.evaluate(t, &b.placements[slot], &b.twists[slot], &mut b.rows[rows])?;
         }
+        self.evaluate_loops(&b.placements, &b.twists, &mut b.rows, &mut b.second_rows);
         for (i, row) in b.rows.iter().enumerate() {
             let slot = self.row_frame[i];
             b.residual[i] = row.residual;
@@ -318,6 +440,16 @@ impl ConstraintStack {
             let jac = &b.jacobians[slot];
             for j in 0..self.nv {
                 b.jacobian[(i, j)] = row.gradient.dot(&jac.column(j));
+            }
+            if let Some(second) = self.row_second_frame[i] {
+                let half = &b.second_rows[i];
+                if v.is_some() {
+                    b.gamma[i] -= half.gradient.dot(&b.biases[second]) + half.drift;
+                }
+                let jac = &b.jacobians[second];
+                for j in 0..self.nv {
+                    b.jacobian[(i, j)] += half.gradient.dot(&jac.column(j));
+                }
             }
         }
         Ok(())
@@ -346,6 +478,29 @@ impl ConstraintStack {
             for i in rows {
                 b.residual[i] = b.rows[i].residual;
                 b.time_derivative[i] = b.rows[i].time_derivative;
+            }
+        }
+        for l in &self.loops {
+            let (a, c) = l.slots;
+            let zero = at_rest;
+            evaluate_rows(
+                &l.axes,
+                Side {
+                    pose: &b.placements[a],
+                    twist: &zero,
+                    offset: &l.closure.offset_a,
+                },
+                Side {
+                    pose: &b.placements[c],
+                    twist: &zero,
+                    offset: &l.closure.offset_b,
+                },
+                &mut b.rows[l.rows.clone()],
+                &mut b.second_rows[l.rows.clone()],
+            );
+            for i in l.rows.clone() {
+                b.residual[i] = b.rows[i].residual;
+                b.time_derivative[i] = 0.0;
             }
         }
         Ok(&b.residual)
@@ -393,6 +548,16 @@ impl ConstraintStack {
                 velocity_residual[i] = row.gradient.dot(&b.twists[slot]) + row.time_derivative;
             }
         }
+        self.evaluate_loops(&b.placements, &b.twists, &mut b.rows, &mut b.second_rows);
+        for l in &self.loops {
+            let (a, c) = l.slots;
+            for i in l.rows.clone() {
+                b.residual[i] = b.rows[i].residual;
+                b.time_derivative[i] = 0.0;
+                velocity_residual[i] = b.rows[i].gradient.dot(&b.twists[a])
+                    + b.second_rows[i].gradient.dot(&b.twists[c]);
+            }
+        }
         Ok(&b.residual)
     }
 
@@ -421,15 +586,11 @@ impl ConstraintStack {
     pub(crate) fn constraint_rows(
         &self,
     ) -> impl Iterator<Item = (&dyn HolonomicConstraint, usize, std::ops::Range<usize>)> + '_ {
-        let mut row0 = 0;
         self.constraints
             .iter()
             .zip(&self.constraint_frame)
-            .map(move |(c, &slot)| {
-                let rows = row0..row0 + c.dim();
-                row0 = rows.end;
-                (c.as_ref(), slot, rows)
-            })
+            .zip(&self.constraint_row0)
+            .map(move |((c, &slot), &row0)| (c.as_ref(), slot, row0..row0 + c.dim()))
     }
 
     /// Checks that G in `data` has full row rank; returns the rank m.
@@ -576,7 +737,7 @@ pub(crate) mod tests {
         fd_errors_at(stack, model, q, v, a)
     }
 
-    fn fd_errors_at(
+    pub(crate) fn fd_errors_at(
         stack: &ConstraintStack,
         model: &Model,
         q: [f64; 6],

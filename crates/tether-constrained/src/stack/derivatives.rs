@@ -42,8 +42,9 @@ fn write_row(out: &mut DMatrix<f64>, row: usize, x: &Vector6<f64>, m: &DMatrix<f
 impl ConstraintStack {
     /// Whether every constraint of the stack provides its second-order geometry
     /// ([`crate::HolonomicConstraint::has_derivatives`]), so that the derivative methods work.
+    /// A stack holding a loop closure has none (loop rows provide no second-order geometry).
     pub fn has_derivatives(&self) -> bool {
-        self.constraints.iter().all(|c| c.has_derivatives())
+        self.first_loop().is_none() && self.constraints.iter().all(|c| c.has_derivatives())
     }
 
     /// [`Self::evaluate`] at `(t, q, v)`, then the frame derivatives at `(q, v, 0)` and the
@@ -55,6 +56,11 @@ impl ConstraintStack {
         out: &mut ConstraintData,
         (t, q, v): (f64, &[f64], &[f64]),
     ) -> Result<(), ConstrainedError> {
+        if let Some(l) = self.first_loop() {
+            return Err(ConstrainedError::DerivativesNotProvided {
+                what: format!("the loop closure `{}`", l.name),
+            });
+        }
         if let Some(c) = self.constraints.iter().find(|c| !c.has_derivatives()) {
             return Err(missing_derivatives(c.frame_name()));
         }

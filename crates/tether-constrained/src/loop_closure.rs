@@ -1,0 +1,496 @@
+//! Loop-closure constraints between two frames of one model: the rows that close a kinematic
+//! chain built as a tree (docs/theory/loop-closures.md).
+//!
+//! A loop row is the difference of two single-frame halves. With the point `o_a` fixed in frame
+//! a (in a's axes) at `P_a = p_a + R_a o_a`, `r_a = R_a o_a`, and `P_b` likewise on frame b, the
+//! row along the unit world axis `e` is
+//!
+//! ```text
+//! Φ  = eᵀ (P_a − P_b)
+//! c_a = [e; r_a × e],              d_a = eᵀ (ω_a × (ω_a × r_a))
+//! c_b = −[e; r_b × e],             d_b = −eᵀ (ω_b × (ω_b × r_b))
+//! ```
+//!
+//! (gradients and drifts in the sense of [`crate::HolonomicConstraint`], one per frame), so that
+//! in the [`crate::ConstraintStack`] `G_i = c_aᵀ J_a + c_bᵀ J_b` and
+//! `γ_i = −c_aᵀ (J̇_a q̇) − c_bᵀ (J̇_b q̇) − d_a − d_b`. Loop closures are scleronomic
+//! (`Φ_t = 0`).
+//!
+//! Kinds ([`LoopKind`]): [`LoopKind::Point`] (three rows, world x, y, z of `P_a − P_b`) and
+//! [`LoopKind::PlanarPoint`] (two rows along two unit vectors orthogonal to a world-fixed
+//! normal: the closure of a planar mechanism, whose third point row would be dependent).
+
+use nalgebra::{Isometry3, Vector3, Vector6};
+
+use crate::constraint::ConstraintRow;
+use crate::ConstrainedError;
+
+/// Which components of `P_a − P_b` a [`LoopClosure`] holds at zero.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum LoopKind {
+    /// Three rows: the world x, y, z components (a spherical joint between the frames' points).
+    /// Rows `"{name}.x"`, `"{name}.y"`, `"{name}.z"`.
+    Point,
+    /// Two rows: the components along two unit vectors orthogonal to the world-fixed `normal`
+    /// (a revolute joint of a mechanism moving in planes orthogonal to `normal`). Rows
+    /// `"{name}.u"`, `"{name}.v"`; `u` is the unit vector `normal × e_k` for the world axis
+    /// `e_k` least aligned with `normal`, `v = n̂ × u`.
+    PlanarPoint {
+        /// Normal of the plane of motion (world axes; any length > 0).
+        normal: Vector3<f64>,
+    },
+}
+
+/// A loop closure between two frames of one model (see the module documentation).
+#[derive(Debug, Clone, PartialEq)]
+pub struct LoopClosure {
+    /// Name of the closure; its rows are named `"{name}.x"` etc.
+    pub name: String,
+    /// The first frame.
+    pub frame_a: String,
+    /// The second frame.
+    pub frame_b: String,
+    /// Which components are held.
+    pub kind: LoopKind,
+    /// The point fixed in frame a, in frame a's axes (m).
+    pub offset_a: Vector3<f64>,
+    /// The point fixed in frame b, in frame b's axes (m).
+    pub offset_b: Vector3<f64>,
+}
+
+impl LoopClosure {
+    /// A closure of `kind` between the origins of `frame_a` and `frame_b` (zero offsets).
+    pub fn new(name: &str, frame_a: &str, frame_b: &str, kind: LoopKind) -> Self {
+        Self {
+            name: name.to_string(),
+            frame_a: frame_a.to_string(),
+            frame_b: frame_b.to_string(),
+            kind,
+            offset_a: Vector3::zeros(),
+            offset_b: Vector3::zeros(),
+        }
+    }
+
+    /// [`LoopKind::Point`] between the frame origins.
+    pub fn point(name: &str, frame_a: &str, frame_b: &str) -> Self {
+        Self::new(name, frame_a, frame_b, LoopKind::Point)
+    }
+
+    /// [`LoopKind::PlanarPoint`] with `normal` between the frame origins.
+    pub fn planar_point(name: &str, frame_a: &str, frame_b: &str, normal: Vector3<f64>) -> Self {
+        Self::new(name, frame_a, frame_b, LoopKind::PlanarPoint { normal })
+    }
+
+    /// The same closure between the points `offset_a` (frame a's axes) and `offset_b`.
+    pub fn with_offsets(mut self, offset_a: Vector3<f64>, offset_b: Vector3<f64>) -> Self {
+        self.offset_a = offset_a;
+        self.offset_b = offset_b;
+        self
+    }
+
+    /// Number of rows.
+    pub fn dim(&self) -> usize {
+        match self.kind {
+            LoopKind::Point => 3,
+            LoopKind::PlanarPoint { .. } => 2,
+        }
+    }
+
+    /// Name of row `row`.
+    pub fn row_name(&self, row: usize) -> String {
+        let suffix = match self.kind {
+            LoopKind::Point => ["x", "y", "z"].get(row),
+            LoopKind::PlanarPoint { .. } => ["u", "v"].get(row),
+        };
+        format!("{}.{}", self.name, suffix.unwrap_or(&"?"))
+    }
+
+    fn invalid(&self, reason: &str) -> ConstrainedError {
+        ConstrainedError::InvalidConstraint {
+            name: self.name.clone(),
+            reason: reason.to_string(),
+        }
+    }
+
+    /// Checks the parameters (frames apart from their existence, offsets, normal) and returns
+    /// the world axes of the rows (unused entries zero).
+    pub(crate) fn row_axes(&self) -> Result<[Vector3<f64>; 3], ConstrainedError> {
+        if self.frame_a == self.frame_b {
+            return Err(self.invalid("frame_a and frame_b are the same frame"));
+        }
+        if self
+            .offset_a
+            .iter()
+            .chain(self.offset_b.iter())
+            .any(|x| !x.is_finite())
+        {
+            return Err(self.invalid("offsets must be finite"));
+        }
+        match self.kind {
+            LoopKind::Point => Ok([Vector3::x(), Vector3::y(), Vector3::z()]),
+            LoopKind::PlanarPoint { normal } => {
+                let norm = normal.norm();
+                if !(norm.is_finite() && norm > 0.0) {
+                    return Err(self.invalid("normal must be finite and non-zero"));
+                }
+                let n = normal / norm;
+                let k = (0..3)
+                    .min_by(|&i, &j| n[i].abs().total_cmp(&n[j].abs()))
+                    .unwrap_or(0);
+                let u = n.cross(&Vector3::ith(k, 1.0)).normalize();
+                let v = n.cross(&u);
+                Ok([u, v, Vector3::zeros()])
+            }
+        }
+    }
+}
+
+/// One side of a loop closure at one instant: its frame's placement and world-aligned twist.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Side<'a> {
+    pub(crate) pose: &'a Isometry3<f64>,
+    pub(crate) twist: &'a Vector6<f64>,
+    pub(crate) offset: &'a Vector3<f64>,
+}
+
+impl Side<'_> {
+    /// The point `P = p + R o`, its lever `r = R o` and `ω × (ω × r)`.
+    fn point(&self) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>) {
+        let r = self.pose.rotation * self.offset;
+        let w = self.twist.fixed_rows::<3>(3).into_owned();
+        (self.pose.translation.vector + r, r, w.cross(&w.cross(&r)))
+    }
+}
+
+/// Evaluates the rows of a closure with the row `axes`: `a_rows[i]` gets `Φ_i`, `c_a` and `d_a`,
+/// `b_rows[i]` gets `c_b` and `d_b` (its residual is zero). Allocates nothing.
+pub(crate) fn evaluate_rows(
+    axes: &[Vector3<f64>; 3],
+    a: Side<'_>,
+    b: Side<'_>,
+    a_rows: &mut [ConstraintRow],
+    b_rows: &mut [ConstraintRow],
+) {
+    let (pa, ra, ca) = a.point();
+    let (pb, rb, cb) = b.point();
+    let gap = pa - pb;
+    for ((e, ar), br) in axes.iter().zip(a_rows.iter_mut()).zip(b_rows.iter_mut()) {
+        let (ma, mb) = (ra.cross(e), rb.cross(e));
+        *ar = ConstraintRow {
+            residual: e.dot(&gap),
+            gradient: Vector6::new(e.x, e.y, e.z, ma.x, ma.y, ma.z),
+            time_derivative: 0.0,
+            drift: e.dot(&ca),
+        };
+        *br = ConstraintRow {
+            residual: 0.0,
+            gradient: -Vector6::new(e.x, e.y, e.z, mb.x, mb.y, mb.z),
+            time_derivative: 0.0,
+            drift: -e.dot(&cb),
+        };
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::stack::tests::fd_errors_at;
+    use crate::test_models::{generic_state, puma};
+    use crate::{ConstraintStack, DEFAULT_RANK_TOLERANCE};
+    use nalgebra::DVector;
+    use tether_rbd::Data;
+
+    fn loops() -> Vec<LoopClosure> {
+        vec![
+            LoopClosure::point("spherical", "tool", "link2").with_offsets(
+                Vector3::new(0.02, -0.03, 0.05),
+                Vector3::new(0.1, 0.2, -0.05),
+            ),
+            LoopClosure::planar_point("planar", "link5", "link1", Vector3::new(0.3, -1.0, 0.4))
+                .with_offsets(
+                    Vector3::new(-0.04, 0.01, 0.07),
+                    Vector3::new(0.0, 0.15, 0.0),
+                ),
+            LoopClosure::point("origins", "flange", "link3"),
+        ]
+    }
+
+    fn loop_stack() -> (tether_rbd::Model, ConstraintStack) {
+        let model = puma();
+        let mut stack = ConstraintStack::new(&model);
+        for l in loops() {
+            stack.push_loop(&model, l).unwrap();
+        }
+        // An ordinary constraint between loops: rows keep their push order.
+        stack
+            .push(
+                &model,
+                Box::new(
+                    crate::constraints::PointOnPlane::new(
+                        "plane",
+                        "tool",
+                        Vector3::new(0.5, 0.0, 0.4),
+                        Vector3::new(1.0, 0.3, -0.2),
+                    )
+                    .unwrap(),
+                ),
+            )
+            .unwrap();
+        stack
+            .push_loop(
+                &model,
+                LoopClosure::planar_point("last", "link6", "base_link", Vector3::z()),
+            )
+            .unwrap();
+        (model, stack)
+    }
+
+    #[test]
+    fn rows_are_named_in_push_order_and_frames_get_slots() {
+        let (model, stack) = loop_stack();
+        assert_eq!(stack.dim(), 3 + 2 + 3 + 1 + 2);
+        let names: Vec<&str> = stack.row_names().iter().map(String::as_str).collect();
+        assert_eq!(
+            names,
+            [
+                "spherical.x",
+                "spherical.y",
+                "spherical.z",
+                "planar.u",
+                "planar.v",
+                "origins.x",
+                "origins.y",
+                "origins.z",
+                "plane",
+                "last.u",
+                "last.v"
+            ]
+        );
+        for f in [
+            "tool", "link2", "link5", "link1", "flange", "link3", "link6",
+        ] {
+            stack.frame_slot(model.frame_id(f).unwrap()).unwrap();
+        }
+        assert_eq!(stack.frames().len(), 8);
+        assert!(!stack.has_derivatives());
+    }
+
+    #[test]
+    fn loop_rows_match_finite_differences_on_the_puma() {
+        let (model, stack) = loop_stack();
+        let mut worst = (0.0f64, 0.0f64);
+        let (q0, v0, a0) = generic_state();
+        for k in 0..5 {
+            let s = k as f64 * 0.37;
+            let q: [f64; 6] = std::array::from_fn(|i| q0[i] + (s * (i + 1) as f64).sin() * 0.4);
+            let v: [f64; 6] = std::array::from_fn(|i| v0[i] * (1.0 + s) - 0.2 * s);
+            let a: [f64; 6] = std::array::from_fn(|i| a0[i] + 0.3 * s * (i as f64 - 2.0));
+            let (eg, egamma) = fd_errors_at(&stack, &model, q, v, a);
+            worst = (worst.0.max(eg), worst.1.max(egamma));
+        }
+        println!(
+            "loop rows: worst G error {:e}, worst gamma error {:e}",
+            worst.0, worst.1
+        );
+        assert!(worst.0 < 1e-8, "G error {:e}", worst.0);
+        assert!(worst.1 < 1e-5, "gamma error {:e}", worst.1);
+    }
+
+    /// γ against `−(d/dt G) v`: central differences of `G` along `q(s) = q ⊕ s v`.
+    #[test]
+    fn gamma_is_minus_the_rate_of_g_along_v() {
+        let (model, stack) = loop_stack();
+        let (q, v, _) = generic_state();
+        let mut data = Data::new(&model);
+        let mut out = stack.data();
+        let mut g_at = |s: f64| {
+            let qs = model.integrate(&q, &v, s).unwrap();
+            stack
+                .evaluate_jacobian(&model, &mut data, &mut out, 0.0, qs.as_slice())
+                .unwrap()
+                .jacobian()
+                .clone()
+        };
+        let h = 1e-6;
+        let gdot = (g_at(h) - g_at(-h)) / (2.0 * h);
+        let vv = DVector::from_column_slice(&v);
+        let expect = -(gdot * &vv);
+        let gamma = stack
+            .evaluate(&model, &mut data, &mut out, 0.0, &q, &v)
+            .unwrap()
+            .gamma()
+            .clone();
+        let err = (&gamma - &expect).amax();
+        println!("gamma against -(dG/dt) v: {err:e}");
+        assert!(err < 1e-7 * (1.0 + gamma.amax()), "{err:e}");
+    }
+
+    #[test]
+    fn every_evaluation_path_agrees_with_the_full_one() {
+        let (model, stack) = loop_stack();
+        let (q, v, _) = generic_state();
+        let mut data = Data::new(&model);
+        let mut full = stack.data();
+        let expected = stack
+            .evaluate(&model, &mut data, &mut full, 0.2, &q, &v)
+            .unwrap()
+            .clone();
+        assert!(expected.time_derivative().iter().all(|x| *x == 0.0));
+        let mut only = stack.data();
+        let phi = stack
+            .evaluate_residual(&model, &mut data, &mut only, 0.2, &q)
+            .unwrap();
+        assert_eq!(phi, expected.residual());
+        let jac = stack
+            .evaluate_jacobian(&model, &mut data, &mut only, 0.2, &q)
+            .unwrap();
+        assert_eq!(jac.jacobian(), expected.jacobian());
+        let mut velocity = vec![0.0; stack.dim()];
+        let phi = stack
+            .evaluate_velocity_residual(&model, &mut data, &mut only, 0.2, &q, &v, &mut velocity)
+            .unwrap();
+        assert_eq!(phi, expected.residual());
+        let gv = expected.jacobian() * DVector::from_column_slice(&v);
+        let err = velocity
+            .iter()
+            .zip(gv.iter())
+            .map(|(a, b)| (a - b).abs() / (1.0 + b.abs()))
+            .fold(0.0, f64::max);
+        println!("velocity residual against G v: {err:e}");
+        assert!(err <= 1e-14, "{err:e}");
+    }
+
+    #[test]
+    fn loop_wrenches_act_on_both_frames_with_opposite_forces() {
+        let model = puma();
+        let mut stack = ConstraintStack::new(&model);
+        stack
+            .push_loop(&model, LoopClosure::point("ball", "tool", "link2"))
+            .unwrap();
+        let (q, v, _) = generic_state();
+        let mut data = Data::new(&model);
+        let mut out = stack.data();
+        stack
+            .evaluate(&model, &mut data, &mut out, 0.0, &q, &v)
+            .unwrap();
+        let lambda = [1.0, -2.0, 0.5];
+        let a = stack.frame_slot(model.frame_id("tool").unwrap()).unwrap();
+        let b = stack.frame_slot(model.frame_id("link2").unwrap()).unwrap();
+        let wa = out.wrench_on_frame(a, &lambda).unwrap();
+        let wb = out.wrench_on_frame(b, &lambda).unwrap();
+        let force = Vector3::new(1.0, -2.0, 0.5);
+        assert_eq!(wa.fixed_rows::<3>(0).into_owned(), force);
+        assert_eq!(wb.fixed_rows::<3>(0).into_owned(), -force);
+        // Gᵀλ = J_aᵀ w_a + J_bᵀ w_b.
+        let gt_lambda = out.jacobian().transpose() * DVector::from_column_slice(&lambda);
+        let split = out.frame_jacobian(a).unwrap().transpose()
+            * DVector::from_column_slice(wa.as_slice())
+            + out.frame_jacobian(b).unwrap().transpose()
+                * DVector::from_column_slice(wb.as_slice());
+        assert!((gt_lambda - split).amax() < 1e-13);
+        let basis = out.wrench_basis(b).unwrap();
+        assert!(
+            (basis * DVector::from_column_slice(&lambda)
+                - DVector::from_column_slice(wb.as_slice()))
+            .amax()
+                < 1e-15
+        );
+        assert_eq!(stack.check_rank(&out, DEFAULT_RANK_TOLERANCE).unwrap(), 3);
+    }
+
+    #[test]
+    fn derivative_methods_are_typed_errors_with_a_loop() {
+        let (model, stack) = loop_stack();
+        let (q, v, _) = generic_state();
+        let mut data = Data::new(&model);
+        let mut out = stack.data();
+        let missing = |r: Result<&crate::ConstraintData, ConstrainedError>| {
+            assert!(
+                matches!(r, Err(ConstrainedError::DerivativesNotProvided { .. })),
+                "{r:?}"
+            )
+        };
+        missing(stack.evaluate_derivatives(&model, &mut data, &mut out, 0.0, &q, &v));
+        missing(stack.jacobian_product_derivative(&model, &mut data, &mut out, 0.0, &q, &v));
+        let mu = vec![0.1; stack.dim()];
+        missing(
+            stack.jacobian_transpose_product_derivative(&model, &mut data, &mut out, 0.0, &q, &mu),
+        );
+    }
+
+    #[test]
+    fn bad_closures_are_typed_errors() {
+        let model = puma();
+        let mut stack = ConstraintStack::new(&model);
+        let invalid = |r: Result<&mut ConstraintStack, ConstrainedError>, what: &str| match r {
+            Err(ConstrainedError::InvalidConstraint { name, .. }) => assert_eq!(name, "bad"),
+            other => panic!("{what}: expected InvalidConstraint, got {other:?}"),
+        };
+        assert!(matches!(
+            stack.push_loop(&model, LoopClosure::point("bad", "tool", "no_such_frame")),
+            Err(ConstrainedError::Rbd(_))
+        ));
+        assert!(matches!(
+            stack.push_loop(&model, LoopClosure::point("bad", "no_such_frame", "tool")),
+            Err(ConstrainedError::Rbd(_))
+        ));
+        invalid(
+            stack.push_loop(&model, LoopClosure::point("bad", "tool", "tool")),
+            "same frame",
+        );
+        invalid(
+            stack.push_loop(
+                &model,
+                LoopClosure::point("bad", "tool", "link2")
+                    .with_offsets(Vector3::new(f64::NAN, 0.0, 0.0), Vector3::zeros()),
+            ),
+            "NaN offset",
+        );
+        invalid(
+            stack.push_loop(
+                &model,
+                LoopClosure::point("bad", "tool", "link2")
+                    .with_offsets(Vector3::zeros(), Vector3::new(0.0, f64::INFINITY, 0.0)),
+            ),
+            "infinite offset",
+        );
+        for normal in [Vector3::zeros(), Vector3::new(f64::NAN, 1.0, 0.0)] {
+            invalid(
+                stack.push_loop(
+                    &model,
+                    LoopClosure::planar_point("bad", "tool", "link2", normal),
+                ),
+                "normal",
+            );
+        }
+        // Nothing was added by the failed pushes.
+        assert_eq!((stack.dim(), stack.frames().len()), (0, 0));
+        let planar = tether_rbd::Model::from_urdf_file(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../models/planar2.urdf"
+        ))
+        .unwrap();
+        assert!(matches!(
+            stack.push_loop(&planar, LoopClosure::point("bad", "tip", "link1")),
+            Err(ConstrainedError::ModelMismatch { .. })
+        ));
+    }
+
+    #[test]
+    fn planar_axes_are_orthonormal_and_orthogonal_to_the_normal() {
+        for n in [
+            Vector3::z(),
+            Vector3::new(0.3, -1.0, 0.4),
+            Vector3::new(-2.0, 0.0, 0.0),
+        ] {
+            let axes = LoopClosure::planar_point("p", "a", "b", n)
+                .row_axes()
+                .unwrap();
+            let nn = n.normalize();
+            assert!((axes[0].norm() - 1.0).abs() < 1e-15);
+            assert!((axes[1].norm() - 1.0).abs() < 1e-15);
+            assert!(axes[0].dot(&axes[1]).abs() < 1e-15);
+            assert!(axes[0].dot(&nn).abs() < 1e-15 && axes[1].dot(&nn).abs() < 1e-15);
+        }
+    }
+}
