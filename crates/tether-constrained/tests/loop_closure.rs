@@ -1,0 +1,350 @@
+//! The planar four-bar of `models/fourbar.urdf` closed by a planar point loop between the
+//! coupler's and the rocker's free ends: assembly against Freudenstein's closed form, and the
+//! unforced mechanism under gravity integrated through `DescriptorSystem` (ODASSL, index 1 +
+//! coordinate projection, GGL; finite-difference matrices, the loop rows having no second
+//! derivatives), on the manifold and with its energy conserved.
+
+use std::f64::consts::PI;
+use std::sync::Arc;
+
+use nalgebra::{Matrix2, Vector2, Vector3};
+use tether_constrained::{
+    ConstrainedError, ConstraintStack, DescriptorModel, DescriptorOptions, DescriptorSystem,
+    LoopClosure, DEFAULT_RANK_TOLERANCE,
+};
+use tether_dae::mechanical::{
+    consistent_initial_values, CoordinateProjection, GglDae, Index1Ode, OverdeterminedMechanical,
+    ProjectionOptions,
+};
+use tether_dae::{
+    Bdf, BdfDae, BdfOptions, DaeIntegrator, MechanicalSystem, Odassl, OdasslOptions, OdeIntegrator,
+};
+use tether_rbd::{kinetic_energy, potential_energy, Data, Model};
+
+/// Ground, crank, coupler, rocker lengths of `models/fourbar.urdf` (m).
+const D: f64 = 0.40;
+const A: f64 = 0.10;
+const B: f64 = 0.35;
+const C: f64 = 0.30;
+
+type Zero = fn(f64, &[f64], &[f64], &mut [f64]) -> Result<(), ConstrainedError>;
+
+fn zero(_: f64, _: &[f64], _: &[f64], tau: &mut [f64]) -> Result<(), ConstrainedError> {
+    tau.fill(0.0);
+    Ok(())
+}
+
+fn fourbar() -> (Arc<Model>, Arc<ConstraintStack>) {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/fourbar.urdf");
+    let model = Arc::new(Model::from_urdf_file(path).unwrap());
+    assert_eq!(
+        model.joint_names(),
+        ["crank_joint", "coupler_joint", "rocker_joint"]
+    );
+    let mut stack = ConstraintStack::new(&model);
+    // The joint axes are world −y: the mechanism moves in planes y = const.
+    stack
+        .push_loop(
+            &model,
+            LoopClosure::planar_point("loop", "coupler_end", "rocker_end", Vector3::y()),
+        )
+        .unwrap();
+    (model, Arc::new(stack))
+}
+
+/// Newton on the coupler and rocker angles (q[1], q[2]) at fixed crank angle q[0]: the other
+/// joints projected onto Φ = 0. Returns the final ‖Φ‖∞.
+fn assemble(model: &Model, stack: &ConstraintStack, q: &mut [f64; 3]) -> f64 {
+    let mut data = Data::new(model);
+    let mut out = stack.data();
+    for _ in 0..30 {
+        let c = stack
+            .evaluate_jacobian(model, &mut data, &mut out, 0.0, q)
+            .unwrap();
+        let phi = Vector2::new(c.residual()[0], c.residual()[1]);
+        if phi.amax() <= 1e-15 {
+            break;
+        }
+        let g = c.jacobian();
+        let g2 = Matrix2::new(g[(0, 1)], g[(0, 2)], g[(1, 1)], g[(1, 2)]);
+        let dx = g2.lu().solve(&phi).expect("passive-joint block regular");
+        q[1] -= dx[0];
+        q[2] -= dx[1];
+    }
+    stack
+        .evaluate_residual(model, &mut data, &mut out, 0.0, q)
+        .unwrap()
+        .amax()
+}
+
+/// Freudenstein's closed form: the rocker angle θ4 at crank angle θ2, branch `sign` (±1).
+fn freudenstein(theta2: f64, sign: f64) -> f64 {
+    let (k1, k2, k3) = (
+        D / A,
+        D / C,
+        (A * A - B * B + C * C + D * D) / (2.0 * A * C),
+    );
+    let a = theta2.cos() - k1 - k2 * theta2.cos() + k3;
+    let b = -2.0 * theta2.sin();
+    let c = k1 - (k2 + 1.0) * theta2.cos() + k3;
+    2.0 * ((-b + sign * (b * b - 4.0 * a * c).sqrt()) / (2.0 * a)).atan()
+}
+
+/// `x − y` wrapped into (−π, π].
+fn angle_difference(x: f64, y: f64) -> f64 {
+    let d = (x - y).rem_euclid(2.0 * PI);
+    if d > PI {
+        d - 2.0 * PI
+    } else {
+        d
+    }
+}
+
+#[test]
+fn assembly_matches_freudenstein_over_a_crank_turn() {
+    let (model, stack) = fourbar();
+    // Open configuration (rocker end above the ground line) at crank angle 0, roughly.
+    let mut q = [0.0, 0.9, 1.9];
+    let residual = assemble(&model, &stack, &mut q);
+    assert!(residual <= 1e-15, "{residual:e}");
+    let branch = if angle_difference(q[2], freudenstein(0.0, 1.0)).abs()
+        < angle_difference(q[2], freudenstein(0.0, -1.0)).abs()
+    {
+        1.0
+    } else {
+        -1.0
+    };
+    let (k1, k2, k3) = (
+        D / A,
+        D / C,
+        (A * A - B * B + C * C + D * D) / (2.0 * A * C),
+    );
+    let mut worst = 0.0f64;
+    for k in 0..=24 {
+        // Continuation around the full turn: the previous assembly is the next guess.
+        let theta2 = 2.0 * PI * k as f64 / 24.0;
+        q[0] = theta2;
+        let residual = assemble(&model, &stack, &mut q);
+        assert!(residual <= 1e-15, "crank {theta2}: {residual:e}");
+        let theta4 = freudenstein(theta2, branch);
+        // The closed form satisfies Freudenstein's equation.
+        let equation = k1 * theta4.cos() - k2 * theta2.cos() + k3 - (theta2 - theta4).cos();
+        assert!(equation.abs() < 1e-14, "{equation:e}");
+        let error = angle_difference(q[2], theta4).abs();
+        worst = worst.max(error);
+        assert!(
+            error <= 1e-10,
+            "crank {theta2}: rocker {} against Freudenstein {theta4} ({error:e})",
+            q[2]
+        );
+    }
+    println!("Freudenstein: worst rocker-angle difference {worst:e} rad over 25 crank angles");
+    // A planar point closure of a planar four-bar: two independent rows.
+    let mut data = Data::new(&model);
+    let mut out = stack.data();
+    stack
+        .evaluate(&model, &mut data, &mut out, 0.0, &q, &[0.0; 3])
+        .unwrap();
+    assert_eq!(stack.check_rank(&out, DEFAULT_RANK_TOLERANCE).unwrap(), 2);
+}
+
+/// A 3-D point closure of the same planar mechanism has a dependent row, named by the rank
+/// check.
+#[test]
+fn a_point_closure_of_the_planar_fourbar_has_a_dependent_row() {
+    let (model, planar) = fourbar();
+    let mut q = [0.4, 0.9, 1.9];
+    assemble(&model, &planar, &mut q);
+    let mut stack = ConstraintStack::new(&model);
+    stack
+        .push_loop(
+            &model,
+            LoopClosure::point("ball", "coupler_end", "rocker_end"),
+        )
+        .unwrap();
+    let mut data = Data::new(&model);
+    let mut out = stack.data();
+    stack
+        .evaluate(&model, &mut data, &mut out, 0.0, &q, &[0.0; 3])
+        .unwrap();
+    assert!(out.residual().amax() < 1e-14);
+    match stack.check_rank(&out, DEFAULT_RANK_TOLERANCE) {
+        Err(ConstrainedError::DependentRows { rows, rank }) => {
+            assert_eq!(
+                (rank, rows.as_slice()),
+                (2, ["ball.y".to_string()].as_slice())
+            );
+        }
+        other => panic!("expected DependentRows, got {other:?}"),
+    }
+}
+
+/// Total energy (kinetic + potential) at `(q, v)`.
+fn energy(model: &Model, data: &mut Data, q: &[f64], v: &[f64]) -> f64 {
+    kinetic_energy(model, data, q, v).unwrap() + potential_energy(model, data, q).unwrap()
+}
+
+/// Start: crank at 0.3 rad, assembled, at rest; consistent by `consistent_initial_values`.
+fn start(
+    model: &Model,
+    stack: &ConstraintStack,
+    system: &mut DescriptorSystem<Zero>,
+) -> [Vec<f64>; 2] {
+    let mut q = [0.3, 0.9, 1.9];
+    assemble(model, stack, &mut q);
+    let state =
+        consistent_initial_values(system, 0.0, &q, &[0.0; 3], &ProjectionOptions::default())
+            .unwrap();
+    assert!(state.report.position_residual_after <= 1e-13);
+    [state.q, state.v]
+}
+
+/// Largest ‖Φ‖∞, ‖G v‖∞ and |E − E₀| over the outputs `y = (q, v)` of a solution.
+fn output_errors(
+    model: &Model,
+    system: &mut DescriptorSystem<Zero>,
+    e0: f64,
+    n: usize,
+    stride: usize,
+    y: &[f64],
+) -> (f64, f64, f64) {
+    let mut data = Data::new(model);
+    let (mut phi, mut gv) = ([0.0; 2], [0.0; 2]);
+    let mut worst = (0.0f64, 0.0f64, 0.0f64);
+    for state in y.chunks(stride) {
+        let (q, v) = state[..2 * n].split_at(n);
+        system
+            .constraint_residuals(0.0, q, v, &mut phi, &mut gv)
+            .unwrap();
+        let de = (energy(model, &mut data, q, v) - e0).abs();
+        worst = (
+            worst.0.max(phi[0].abs().max(phi[1].abs())),
+            worst.1.max(gv[0].abs().max(gv[1].abs())),
+            worst.2.max(de),
+        );
+    }
+    worst
+}
+
+/// The unforced four-bar released from rest at crank angle 0.3 rad swings under gravity for 3 s.
+///
+/// Energy bound: both runs use rtol = atol = 1e-9 on (q, v). The energy is a smooth function of
+/// the state: |∂U/∂q| ≤ g Σ mᵢ ℓ_c,i ≈ 9.81 · (0.2 · 0.05 + 0.7 · 0.275 + 0.6 · 0.15) ≈ 3 J/rad
+/// and |∂T/∂v| = |M v| ≲ 0.1 J·s at the speeds reached, so |ΔE| ≲ 5 J times the state error.
+/// Allowing the global error of the state to grow to 1e3 × the local tolerance over the 3 s
+/// (a few swings) gives |ΔE| ≲ 5 · 1e3 · 1e-9 = 5e-6 J, against E₀ ≈ 2 J. ODASSL projects its
+/// outputs onto Φ = 0 and G v = 0 (to 1e-12 in its weighted norm), so they meet 1e-10 with a
+/// margin.
+#[test]
+fn the_unforced_fourbar_stays_on_the_manifold_and_conserves_energy() {
+    let (model, stack) = fourbar();
+    let descriptor = DescriptorModel::new(
+        Arc::clone(&model),
+        Arc::clone(&stack),
+        DescriptorOptions::default(),
+    )
+    .unwrap();
+    let mut system = descriptor.system(zero as Zero);
+    assert_eq!((system.n(), system.m()), (3, 2));
+    assert!(!system.has_derivatives());
+    let [q0, v0] = start(&model, &stack, &mut system);
+    let mut data = Data::new(&model);
+    let e0 = energy(&model, &mut data, &q0, &v0);
+    let t_out: Vec<f64> = (1..=30).map(|k| 0.1 * k as f64).collect();
+    let tol = 1e-9;
+    let bound = 5e-6;
+
+    // ODASSL on the overdetermined system (q, v): index-1 part plus Φ = 0 and G v = 0.
+    let mut od = OverdeterminedMechanical::new(descriptor.system(zero as Zero));
+    let (mut y, mut yp) = (vec![0.0; 6], vec![0.0; 6]);
+    od.consistent_derivative(0.0, &q0, &v0, &mut y, &mut yp)
+        .unwrap();
+    let options = OdasslOptions {
+        bdf: BdfOptions::with_tolerances(tol, tol),
+        project_output: true,
+        ..Default::default()
+    };
+    let sol = Odassl::new(options)
+        .unwrap()
+        .solve(&mut od, 0.0, &y, &yp, &t_out)
+        .unwrap();
+    assert_eq!(sol.len(), t_out.len());
+    let (phi, gv, de) = output_errors(&model, &mut system, e0, 3, 6, &sol.y);
+    println!(
+        "odassl: ‖Φ‖∞ {phi:e}, ‖G v‖∞ {gv:e}, |ΔE| {de:e} J (E₀ {e0} J); steps {}, f evals {}, \
+         fd evals {}, jacobians {}, rejected {}",
+        sol.stats.steps,
+        sol.stats.f_evals,
+        sol.stats.fd_evals,
+        sol.stats.jac_evals,
+        sol.stats.rejected_steps
+    );
+    assert!(phi <= 1e-10 && gv <= 1e-10, "odassl: Φ {phi:e}, G v {gv:e}");
+    assert!(de <= bound, "odassl: energy drift {de:e} J");
+    // The mechanism moves: the crank swings through a sizeable angle.
+    let swing = sol
+        .y
+        .chunks(6)
+        .map(|s| (s[0] - q0[0]).abs())
+        .fold(0.0, f64::max);
+    assert!(swing > 0.5, "crank swing {swing}");
+
+    // Index 1 + coordinate projection after every step, BDF.
+    let mut ode = Index1Ode::new(descriptor.system(zero as Zero));
+    let mut projection = CoordinateProjection::new(
+        descriptor.system(zero as Zero),
+        ProjectionOptions::default(),
+    )
+    .unwrap();
+    let y0: Vec<f64> = q0.iter().chain(&v0).copied().collect();
+    let sol = Bdf::new(BdfOptions::with_tolerances(tol, tol))
+        .unwrap()
+        .solve_with_projection(&mut ode, 0.0, &y0, &t_out, &mut projection)
+        .unwrap();
+    let (phi, gv, de) = output_errors(&model, &mut system, e0, 3, 6, &sol.y);
+    println!(
+        "index 1 + projection: ‖Φ‖∞ {phi:e}, ‖G v‖∞ {gv:e}, |ΔE| {de:e} J; steps {}, f evals {}, \
+         fd evals {}, jacobians {}, projections {}",
+        sol.stats.steps,
+        sol.stats.f_evals,
+        sol.stats.fd_evals,
+        sol.stats.jac_evals,
+        sol.stats.projections
+    );
+    // The steps are projected, the outputs are the interpolant between them: on the
+    // manifold to interpolation accuracy (≲ 10 × the tolerance in G v).
+    assert!(
+        phi <= 1e-10 && gv <= 10.0 * tol,
+        "index 1: Φ {phi:e}, G v {gv:e}"
+    );
+    assert!(de <= bound, "index 1: energy drift {de:e} J");
+
+    // GGL (stabilised index 2) with the DAE BDF, the multipliers excluded from the error test.
+    let mut ggl = GglDae::new(descriptor.system(zero as Zero));
+    let dim = 6 + 2 * 2;
+    let (mut y, mut yp) = (vec![0.0; dim], vec![0.0; dim]);
+    ggl.consistent_derivative(0.0, &q0, &v0, &mut y, &mut yp)
+        .unwrap();
+    let options = BdfOptions {
+        variable_index: Some(ggl.variable_index()),
+        suppress_algebraic: true,
+        ..BdfOptions::with_tolerances(tol, tol)
+    };
+    let sol = BdfDae::new(options)
+        .unwrap()
+        .solve(&mut ggl, 0.0, &y, &yp, &t_out)
+        .unwrap();
+    let (phi, gv, de) = output_errors(&model, &mut system, e0, 3, dim, &sol.y);
+    println!(
+        "ggl: ‖Φ‖∞ {phi:e}, ‖G v‖∞ {gv:e}, |ΔE| {de:e} J; steps {}, f evals {}, fd evals {}, \
+         jacobians {}",
+        sol.stats.steps, sol.stats.f_evals, sol.stats.fd_evals, sol.stats.jac_evals
+    );
+    // Φ = 0 and G v = 0 are equations of the GGL system: satisfied at the steps to the Newton
+    // tolerance, at the outputs to interpolation accuracy.
+    assert!(
+        phi <= 10.0 * tol && gv <= 10.0 * tol,
+        "ggl: Φ {phi:e}, G v {gv:e}"
+    );
+    assert!(de <= bound, "ggl: energy drift {de:e} J");
+}
