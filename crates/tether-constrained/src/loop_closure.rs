@@ -16,9 +16,22 @@
 //! `γ_i = −c_aᵀ (J̇_a q̇) − c_bᵀ (J̇_b q̇) − d_a − d_b`. Loop closures are scleronomic
 //! (`Φ_t = 0`).
 //!
-//! Kinds ([`LoopKind`]): [`LoopKind::Point`] (three rows, world x, y, z of `P_a − P_b`) and
+//! Kinds ([`LoopKind`]): [`LoopKind::Point`] (three rows, world x, y, z of `P_a − P_b`),
 //! [`LoopKind::PlanarPoint`] (two rows along two unit vectors orthogonal to a world-fixed
-//! normal: the closure of a planar mechanism, whose third point row would be dependent).
+//! normal: the closure of a planar mechanism, whose third point row would be dependent) and
+//! [`LoopKind::Weld`] (the point rows and three orientation rows).
+//!
+//! Orientation rows of a weld: with the frame axes `a_k = R_a e_k`, `b_k = R_b e_k`,
+//!
+//! ```text
+//! Φ_rot = ½ Σ_k a_k × b_k                  (= sin θ n for the rotation (θ, n) of b relative to a)
+//! Φ̇_rot = A ω_a + B ω_b,   A = ½ (R_a R_bᵀ − tr(R_a R_bᵀ) I),   B = −Aᵀ
+//! d_rot = ½ Σ_k [(ω_a × (ω_a × a_k)) × b_k + 2 (ω_a × a_k) × (ω_b × b_k) + a_k × (ω_b × (ω_b × b_k))]
+//! ```
+//!
+//! so row j has `c_a = [0; Aᵀ e_j]`, `c_b = [0; Bᵀ e_j]`; its drift couples both frames and is
+//! stored whole on the a half (`d_b = 0`). The weld holds the frames' axes parallel; its rows
+//! are independent for relative rotations below π/2 (at alignment `A = −I`, `B = I`).
 
 use nalgebra::{Isometry3, Vector3, Vector6};
 
@@ -39,6 +52,10 @@ pub enum LoopKind {
         /// Normal of the plane of motion (world axes; any length > 0).
         normal: Vector3<f64>,
     },
+    /// Six rows: the three point rows of [`LoopKind::Point`] and three rows holding the frames'
+    /// axes parallel (`"{name}.rx"`, `"{name}.ry"`, `"{name}.rz"`; see the module
+    /// documentation). The offsets move the points only.
+    Weld,
 }
 
 /// A loop closure between two frames of one model (see the module documentation).
@@ -76,6 +93,11 @@ impl LoopClosure {
         Self::new(name, frame_a, frame_b, LoopKind::Point)
     }
 
+    /// [`LoopKind::Weld`] between the frame origins.
+    pub fn weld(name: &str, frame_a: &str, frame_b: &str) -> Self {
+        Self::new(name, frame_a, frame_b, LoopKind::Weld)
+    }
+
     /// [`LoopKind::PlanarPoint`] with `normal` between the frame origins.
     pub fn planar_point(name: &str, frame_a: &str, frame_b: &str, normal: Vector3<f64>) -> Self {
         Self::new(name, frame_a, frame_b, LoopKind::PlanarPoint { normal })
@@ -93,6 +115,15 @@ impl LoopClosure {
         match self.kind {
             LoopKind::Point => 3,
             LoopKind::PlanarPoint { .. } => 2,
+            LoopKind::Weld => 6,
+        }
+    }
+
+    /// Number of point rows (the rows of `P_a − P_b`; a weld's orientation rows follow them).
+    pub(crate) fn point_rows(&self) -> usize {
+        match self.kind {
+            LoopKind::Point | LoopKind::Weld => 3,
+            LoopKind::PlanarPoint { .. } => 2,
         }
     }
 
@@ -101,6 +132,7 @@ impl LoopClosure {
         let suffix = match self.kind {
             LoopKind::Point => ["x", "y", "z"].get(row),
             LoopKind::PlanarPoint { .. } => ["u", "v"].get(row),
+            LoopKind::Weld => ["x", "y", "z", "rx", "ry", "rz"].get(row),
         };
         format!("{}.{}", self.name, suffix.unwrap_or(&"?"))
     }
@@ -127,7 +159,7 @@ impl LoopClosure {
             return Err(self.invalid("offsets must be finite"));
         }
         match self.kind {
-            LoopKind::Point => Ok([Vector3::x(), Vector3::y(), Vector3::z()]),
+            LoopKind::Point | LoopKind::Weld => Ok([Vector3::x(), Vector3::y(), Vector3::z()]),
             LoopKind::PlanarPoint { normal } => {
                 let norm = normal.norm();
                 if !(norm.is_finite() && norm > 0.0) {
@@ -163,9 +195,11 @@ impl Side<'_> {
 }
 
 /// Evaluates the rows of a closure with the row `axes`: `a_rows[i]` gets `Φ_i`, `c_a` and `d_a`,
-/// `b_rows[i]` gets `c_b` and `d_b` (its residual is zero). Allocates nothing.
+/// `b_rows[i]` gets `c_b` and `d_b` (its residual is zero). The first `point_rows` rows are
+/// point rows along `axes`; rows beyond them are a weld's orientation rows. Allocates nothing.
 pub(crate) fn evaluate_rows(
     axes: &[Vector3<f64>; 3],
+    point_rows: usize,
     a: Side<'_>,
     b: Side<'_>,
     a_rows: &mut [ConstraintRow],
@@ -174,7 +208,12 @@ pub(crate) fn evaluate_rows(
     let (pa, ra, ca) = a.point();
     let (pb, rb, cb) = b.point();
     let gap = pa - pb;
-    for ((e, ar), br) in axes.iter().zip(a_rows.iter_mut()).zip(b_rows.iter_mut()) {
+    let (a_point, a_rot) = a_rows.split_at_mut(point_rows.min(a_rows.len()));
+    let (b_point, b_rot) = b_rows.split_at_mut(point_rows.min(b_rows.len()));
+    if !a_rot.is_empty() {
+        orientation_rows(a, b, a_rot, b_rot);
+    }
+    for ((e, ar), br) in axes.iter().zip(a_point.iter_mut()).zip(b_point.iter_mut()) {
         let (ma, mb) = (ra.cross(e), rb.cross(e));
         *ar = ConstraintRow {
             residual: e.dot(&gap),
@@ -187,6 +226,49 @@ pub(crate) fn evaluate_rows(
             gradient: -Vector6::new(e.x, e.y, e.z, mb.x, mb.y, mb.z),
             time_derivative: 0.0,
             drift: -e.dot(&cb),
+        };
+    }
+}
+
+/// A weld's orientation rows (module documentation): `Φ_rot = ½ Σ a_k × b_k`, gradients
+/// `[0; Aᵀ e_j]`, `[0; Bᵀ e_j]`, the whole drift on the a half.
+fn orientation_rows(
+    a: Side<'_>,
+    b: Side<'_>,
+    a_rows: &mut [ConstraintRow],
+    b_rows: &mut [ConstraintRow],
+) {
+    let (ra, rb) = (
+        a.pose.rotation.to_rotation_matrix().into_inner(),
+        b.pose.rotation.to_rotation_matrix().into_inner(),
+    );
+    let wa = a.twist.fixed_rows::<3>(3).into_owned();
+    let wb = b.twist.fixed_rows::<3>(3).into_owned();
+    let mut phi = Vector3::zeros();
+    let mut drift = Vector3::zeros();
+    for k in 0..3 {
+        let (ak, bk) = (ra.column(k).into_owned(), rb.column(k).into_owned());
+        let (dak, dbk) = (wa.cross(&ak), wb.cross(&bk));
+        phi += ak.cross(&bk);
+        drift += wa.cross(&dak).cross(&bk) + 2.0 * dak.cross(&dbk) + ak.cross(&wb.cross(&dbk));
+    }
+    let rel = ra * rb.transpose();
+    let jac_a = 0.5 * (rel - nalgebra::Matrix3::identity() * rel.trace());
+    for (j, (ar, br)) in a_rows.iter_mut().zip(b_rows.iter_mut()).enumerate() {
+        // Row j of A is column j of Aᵀ; B = −Aᵀ, so row j of B is −(column j of A).
+        let ga = jac_a.row(j).transpose();
+        let gb = -jac_a.column(j).into_owned();
+        *ar = ConstraintRow {
+            residual: 0.5 * phi[j],
+            gradient: Vector6::new(0.0, 0.0, 0.0, ga.x, ga.y, ga.z),
+            time_derivative: 0.0,
+            drift: 0.5 * drift[j],
+        };
+        *br = ConstraintRow {
+            residual: 0.0,
+            gradient: Vector6::new(0.0, 0.0, 0.0, gb.x, gb.y, gb.z),
+            time_derivative: 0.0,
+            drift: 0.0,
         };
     }
 }
@@ -241,6 +323,12 @@ mod tests {
                 &model,
                 LoopClosure::planar_point("last", "link6", "base_link", Vector3::z()),
             )
+            .unwrap()
+            .push_loop(
+                &model,
+                LoopClosure::weld("weld", "link6", "link3")
+                    .with_offsets(Vector3::new(0.03, 0.0, -0.02), Vector3::new(0.0, -0.1, 0.2)),
+            )
             .unwrap();
         (model, stack)
     }
@@ -248,7 +336,7 @@ mod tests {
     #[test]
     fn rows_are_named_in_push_order_and_frames_get_slots() {
         let (model, stack) = loop_stack();
-        assert_eq!(stack.dim(), 3 + 2 + 3 + 1 + 2);
+        assert_eq!(stack.dim(), 3 + 2 + 3 + 1 + 2 + 6);
         let names: Vec<&str> = stack.row_names().iter().map(String::as_str).collect();
         assert_eq!(
             names,
@@ -263,7 +351,13 @@ mod tests {
                 "origins.z",
                 "plane",
                 "last.u",
-                "last.v"
+                "last.v",
+                "weld.x",
+                "weld.y",
+                "weld.z",
+                "weld.rx",
+                "weld.ry",
+                "weld.rz"
             ]
         );
         for f in [
@@ -294,6 +388,34 @@ mod tests {
         );
         assert!(worst.0 < 1e-8, "G error {:e}", worst.0);
         assert!(worst.1 < 1e-5, "gamma error {:e}", worst.1);
+    }
+
+    /// The weld alone (orientation rows included), against the same differences, with the
+    /// scale of γ for comparison.
+    #[test]
+    fn weld_rows_match_finite_differences_on_the_puma() {
+        let model = puma();
+        let mut stack = ConstraintStack::new(&model);
+        stack
+            .push_loop(
+                &model,
+                LoopClosure::weld("weld", "tool", "link2")
+                    .with_offsets(Vector3::new(0.03, 0.0, -0.02), Vector3::new(0.0, -0.1, 0.2)),
+            )
+            .unwrap();
+        let (q, v, a) = generic_state();
+        let (eg, egamma) = fd_errors_at(&stack, &model, q, v, a);
+        let mut data = Data::new(&model);
+        let mut out = stack.data();
+        let gamma = stack
+            .evaluate(&model, &mut data, &mut out, 0.0, &q, &v)
+            .unwrap()
+            .gamma()
+            .amax();
+        println!("weld: G error {eg:e}, gamma error {egamma:e} (max |γ| {gamma:e})");
+        assert!(gamma > 0.1);
+        assert!(eg < 1e-8, "G error {eg:e}");
+        assert!(egamma < 1e-5, "gamma error {egamma:e}");
     }
 
     /// γ against `−(d/dt G) v`: central differences of `G` along `q(s) = q ⊕ s v`.
@@ -474,6 +596,43 @@ mod tests {
             stack.push_loop(&planar, LoopClosure::point("bad", "tip", "link1")),
             Err(ConstrainedError::ModelMismatch { .. })
         ));
+    }
+
+    /// The orientation rows are `sin θ n` for frame b turned by θ about n relative to frame a,
+    /// with gradients −I and I at alignment.
+    #[test]
+    fn weld_orientation_rows_measure_the_relative_rotation() {
+        let n = Vector3::new(0.3, -0.5, 0.8).normalize();
+        let base = nalgebra::UnitQuaternion::from_euler_angles(0.4, -0.2, 1.1);
+        let zero = Vector6::zeros();
+        let origin = Vector3::zeros();
+        for theta in [0.0, 1e-3, 0.4, 1.2] {
+            let pa = Isometry3::from_parts(Vector3::new(0.1, 0.2, 0.3).into(), base);
+            let turn =
+                nalgebra::UnitQuaternion::from_axis_angle(&nalgebra::Unit::new_normalize(n), theta);
+            let pb = Isometry3::from_parts(Vector3::new(0.1, 0.2, 0.3).into(), turn * base);
+            let side = |pose| Side {
+                pose,
+                twist: &zero,
+                offset: &origin,
+            };
+            let (mut a, mut b) = ([ConstraintRow::zero(); 6], [ConstraintRow::zero(); 6]);
+            let axes = LoopClosure::weld("w", "a", "b").row_axes().unwrap();
+            evaluate_rows(&axes, 3, side(&pa), side(&pb), &mut a, &mut b);
+            for j in 0..3 {
+                assert!(a[j].residual.abs() < 1e-15);
+                let want = theta.sin() * n[j];
+                assert!(
+                    (a[3 + j].residual - want).abs() < 1e-15,
+                    "θ {theta} row {j}"
+                );
+                if theta == 0.0 {
+                    let unit = Vector6::ith(3 + j, 1.0);
+                    assert!((a[3 + j].gradient + unit).amax() < 1e-15);
+                    assert!((b[3 + j].gradient - unit).amax() < 1e-15);
+                }
+            }
+        }
     }
 
     #[test]

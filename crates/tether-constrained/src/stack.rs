@@ -213,6 +213,7 @@ impl ConstraintStack {
             let (a, b) = l.slots;
             evaluate_rows(
                 &l.axes,
+                l.closure.point_rows(),
                 Side {
                     pose: &placements[a],
                     twist: &twists[a],
@@ -485,6 +486,7 @@ impl ConstraintStack {
             let zero = at_rest;
             evaluate_rows(
                 &l.axes,
+                l.closure.point_rows(),
                 Side {
                     pose: &b.placements[a],
                     twist: &zero,

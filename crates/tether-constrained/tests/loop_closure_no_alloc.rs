@@ -37,6 +37,8 @@ fn loop_evaluations_allocate_nothing() {
             &model,
             LoopClosure::planar_point("pin", "link5", "link1", Vector3::new(0.0, 1.0, 0.3)),
         )
+        .unwrap()
+        .push_loop(&model, LoopClosure::weld("weld", "link6", "link3"))
         .unwrap();
     let stack = Arc::new(stack);
     let q = [0.3, 0.6, -2.9, 0.4, 0.9, -0.5];
@@ -50,8 +52,11 @@ fn loop_evaluations_allocate_nothing() {
     )
     .unwrap();
     let mut system = descriptor.system(zero);
-    let (mut mass, mut g) = (faer::Mat::<f64>::zeros(6, 6), faer::Mat::<f64>::zeros(5, 6));
-    let (mut f, mut phi, mut gamma, mut gv) = ([0.0; 6], [0.0; 5], [0.0; 5], [0.0; 5]);
+    let (mut mass, mut g) = (
+        faer::Mat::<f64>::zeros(6, 6),
+        faer::Mat::<f64>::zeros(11, 6),
+    );
+    let (mut f, mut phi, mut gamma, mut gv) = ([0.0; 6], [0.0; 11], [0.0; 11], [0.0; 11]);
     let mut round = |count: bool| {
         let before = allocations();
         stack
