@@ -200,15 +200,17 @@ impl ConstraintStack {
         self.loops.first().map(|l| &l.closure)
     }
 
-    /// Evaluates every loop closure's rows for the frame `placements` and `twists`: the a
-    /// halves (with the residual) into `rows`, the b halves into `second`.
+    /// Evaluates every loop closure's rows for the frame `placements` and `twists` (`None`: every
+    /// frame at rest): the a halves (with the residual) into `rows`, the b halves into `second`.
     fn evaluate_loops(
         &self,
         placements: &[nalgebra::Isometry3<f64>],
-        twists: &[nalgebra::Vector6<f64>],
+        twists: Option<&[nalgebra::Vector6<f64>]>,
         rows: &mut [ConstraintRow],
         second: &mut [ConstraintRow],
     ) {
+        let at_rest = nalgebra::Vector6::zeros();
+        let twist = |slot: usize| twists.map_or(&at_rest, |t| &t[slot]);
         for l in &self.loops {
             let (a, b) = l.slots;
             evaluate_rows(
@@ -216,12 +218,12 @@ impl ConstraintStack {
                 l.closure.point_rows(),
                 Side {
                     pose: &placements[a],
-                    twist: &twists[a],
+                    twist: twist(a),
                     offset: &l.closure.offset_a,
                 },
                 Side {
                     pose: &placements[b],
-                    twist: &twists[b],
+                    twist: twist(b),
                     offset: &l.closure.offset_b,
                 },
                 &mut rows[l.rows.clone()],
@@ -430,7 +432,12 @@ impl ConstraintStack {
         for (c, slot, rows) in self.constraint_rows() {
             c.evaluate(t, &b.placements[slot], &b.twists[slot], &mut b.rows[rows])?;
         }
-        self.evaluate_loops(&b.placements, &b.twists, &mut b.rows, &mut b.second_rows);
+        self.evaluate_loops(
+            &b.placements,
+            Some(&b.twists),
+            &mut b.rows,
+            &mut b.second_rows,
+        );
         for (i, row) in b.rows.iter().enumerate() {
             let slot = self.row_frame[i];
             b.residual[i] = row.residual;
@@ -475,35 +482,12 @@ impl ConstraintStack {
         // Φ and Φ_t do not depend on the twist: rows evaluated at rest.
         let at_rest = nalgebra::Vector6::zeros();
         for (c, slot, rows) in self.constraint_rows() {
-            c.evaluate(t, &b.placements[slot], &at_rest, &mut b.rows[rows.clone()])?;
-            for i in rows {
-                b.residual[i] = b.rows[i].residual;
-                b.time_derivative[i] = b.rows[i].time_derivative;
-            }
+            c.evaluate(t, &b.placements[slot], &at_rest, &mut b.rows[rows])?;
         }
-        for l in &self.loops {
-            let (a, c) = l.slots;
-            let zero = at_rest;
-            evaluate_rows(
-                &l.axes,
-                l.closure.point_rows(),
-                Side {
-                    pose: &b.placements[a],
-                    twist: &zero,
-                    offset: &l.closure.offset_a,
-                },
-                Side {
-                    pose: &b.placements[c],
-                    twist: &zero,
-                    offset: &l.closure.offset_b,
-                },
-                &mut b.rows[l.rows.clone()],
-                &mut b.second_rows[l.rows.clone()],
-            );
-            for i in l.rows.clone() {
-                b.residual[i] = b.rows[i].residual;
-                b.time_derivative[i] = 0.0;
-            }
+        self.evaluate_loops(&b.placements, None, &mut b.rows, &mut b.second_rows);
+        for (i, row) in b.rows.iter().enumerate() {
+            b.residual[i] = row.residual;
+            b.time_derivative[i] = row.time_derivative;
         }
         Ok(&b.residual)
     }
@@ -537,28 +521,22 @@ impl ConstraintStack {
             b.twists[slot] = frame_velocity(model, data, frame, ReferenceFrame::LocalWorldAligned)?;
         }
         for (c, slot, rows) in self.constraint_rows() {
-            c.evaluate(
-                t,
-                &b.placements[slot],
-                &b.twists[slot],
-                &mut b.rows[rows.clone()],
-            )?;
-            for i in rows {
-                let row = &b.rows[i];
-                b.residual[i] = row.residual;
-                b.time_derivative[i] = row.time_derivative;
-                velocity_residual[i] = row.gradient.dot(&b.twists[slot]) + row.time_derivative;
-            }
+            c.evaluate(t, &b.placements[slot], &b.twists[slot], &mut b.rows[rows])?;
         }
-        self.evaluate_loops(&b.placements, &b.twists, &mut b.rows, &mut b.second_rows);
-        for l in &self.loops {
-            let (a, c) = l.slots;
-            for i in l.rows.clone() {
-                b.residual[i] = b.rows[i].residual;
-                b.time_derivative[i] = 0.0;
-                velocity_residual[i] = b.rows[i].gradient.dot(&b.twists[a])
-                    + b.second_rows[i].gradient.dot(&b.twists[c]);
+        self.evaluate_loops(
+            &b.placements,
+            Some(&b.twists),
+            &mut b.rows,
+            &mut b.second_rows,
+        );
+        for (i, row) in b.rows.iter().enumerate() {
+            b.residual[i] = row.residual;
+            b.time_derivative[i] = row.time_derivative;
+            let mut gv = row.gradient.dot(&b.twists[self.row_frame[i]]) + row.time_derivative;
+            if let Some(second) = self.row_second_frame[i] {
+                gv += b.second_rows[i].gradient.dot(&b.twists[second]);
             }
+            velocity_residual[i] = gv;
         }
         Ok(&b.residual)
     }

@@ -1,7 +1,8 @@
 //! Evaluations of the constrained layer allocate nothing once their data exist: the stack
 //! evaluation into a `ConstraintData`, the `MechanicalSystem` callbacks of a
-//! `DescriptorSystem` (derivative hooks included) and the right-hand side of a `ReducedSystem` (counting global allocator,
-//! per thread).
+//! `DescriptorSystem` (derivative hooks included) and the right-hand side of a `ReducedSystem`,
+//! and every evaluation path of a stack with loop closures (counting global allocator, per
+//! thread).
 
 use tether_test_support::{allocations, CountingAllocator};
 
@@ -13,7 +14,7 @@ use std::sync::Arc;
 use nalgebra::{DVector, Vector3};
 use tether_constrained::constraints::{AxisComponent, PointOnPlane};
 use tether_constrained::{
-    ConstrainedError, ConstraintStack, DescriptorModel, DescriptorOptions, HeldTorque,
+    ConstrainedError, ConstraintStack, DescriptorModel, DescriptorOptions, HeldTorque, LoopClosure,
     ReducedOptions, ReducedTaskModel, TaskFrame,
 };
 use tether_dae::{MechanicalSystem, OdeSystem};
@@ -24,10 +25,14 @@ fn zero(_: f64, _: &[f64], _: &[f64], tau: &mut [f64]) -> Result<(), Constrained
     Ok(())
 }
 
+fn puma() -> Arc<Model> {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/puma560.urdf");
+    Arc::new(Model::from_urdf_file(path).unwrap())
+}
+
 #[test]
 fn evaluations_allocate_nothing() {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/puma560.urdf");
-    let model = Arc::new(Model::from_urdf_file(path).unwrap());
+    let model = puma();
     let mut stack = ConstraintStack::new(&model);
     stack
         .push(
@@ -97,4 +102,68 @@ fn evaluations_allocate_nothing() {
     };
     round(false);
     round(true);
+}
+
+#[test]
+fn loop_evaluations_allocate_nothing() {
+    let model = puma();
+    let mut stack = ConstraintStack::new(&model);
+    stack
+        .push_loop(
+            &model,
+            LoopClosure::point("ball", "tool", "link2")
+                .with_offsets(Vector3::new(0.0, 0.1, 0.0), Vector3::new(0.2, 0.0, 0.0)),
+        )
+        .unwrap()
+        .push_loop(
+            &model,
+            LoopClosure::planar_point("pin", "link5", "link1", Vector3::new(0.0, 1.0, 0.3)),
+        )
+        .unwrap()
+        .push_loop(&model, LoopClosure::weld("weld", "link6", "link3"))
+        .unwrap();
+    let stack = Arc::new(stack);
+    let q = [0.3, 0.6, -2.9, 0.4, 0.9, -0.5];
+    let v = [0.4, -0.3, 0.5, 0.7, -0.6, 0.9];
+    let mut rbd = Data::new(&model);
+    let mut out = stack.data();
+    let descriptor = DescriptorModel::new(
+        Arc::clone(&model),
+        Arc::clone(&stack),
+        DescriptorOptions::default(),
+    )
+    .unwrap();
+    let mut system = descriptor.system(zero);
+    let (mut mass, mut g) = (
+        faer::Mat::<f64>::zeros(6, 6),
+        faer::Mat::<f64>::zeros(11, 6),
+    );
+    let (mut f, mut phi, mut gamma, mut gv) = ([0.0; 6], [0.0; 11], [0.0; 11], [0.0; 11]);
+    let mut round = |count: bool| {
+        let before = allocations();
+        stack
+            .evaluate(&model, &mut rbd, &mut out, 0.1, &q, &v)
+            .unwrap();
+        stack
+            .evaluate_jacobian(&model, &mut rbd, &mut out, 0.1, &q)
+            .unwrap();
+        stack
+            .evaluate_residual(&model, &mut rbd, &mut out, 0.1, &q)
+            .unwrap();
+        stack
+            .evaluate_velocity_residual(&model, &mut rbd, &mut out, 0.1, &q, &v, &mut gv)
+            .unwrap();
+        system.mass_matrix(0.1, &q, mass.as_mut()).unwrap();
+        system.forces(0.1, &q, &v, &mut f).unwrap();
+        system.constraint(0.1, &q, &mut phi).unwrap();
+        system.constraint_jacobian(0.1, &q, g.as_mut()).unwrap();
+        system.gamma(0.1, &q, &v, &mut gamma).unwrap();
+        let n = allocations() - before;
+        if count {
+            assert_eq!(n, 0, "{n} allocations");
+        }
+    };
+    round(false);
+    round(true);
+    assert!(!system.has_derivatives());
 }
