@@ -99,7 +99,11 @@ mod task_hybrid;
 mod torque_limits;
 mod trajectory;
 
-pub use ahic::{AhicController, CartesianReference, Impedance, JointLimitAvoidance, PostureTask};
+pub use ahic::{
+    AdaptationGains, AdaptiveAhicController, AhicController, CartesianReference, HybridSegment,
+    Impedance, JointLimitAvoidance, LinkPoint, PostureTask, SelfMotionDamping, Sphere,
+    SphereAvoidance, ToolOrientationTask,
+};
 pub use cartesian_trajectory::{CartesianQuintic, CartesianSample};
 pub use compliant::{CompliantPlant, SpringDamperSurface};
 pub use computed_torque::{JointComputedTorque, JointReference};

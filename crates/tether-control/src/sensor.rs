@@ -56,6 +56,8 @@ pub struct SensorModel {
     pub seed: u64,
     /// Encoder resolution Δ (rad or m per count), or `None` for exact positions.
     pub encoder_resolution: Option<f64>,
+    /// Which wrench components carry the noise (force first; default all six).
+    pub wrench_noise_components: [bool; 6],
 }
 
 impl Default for SensorModel {
@@ -66,6 +68,7 @@ impl Default for SensorModel {
             noise: ForceNoise::None,
             seed: 0,
             encoder_resolution: None,
+            wrench_noise_components: [true; 6],
         }
     }
 }
@@ -162,7 +165,13 @@ impl<C: Controller> Sensed<C> {
                 *x = self.model.noise.draw(&mut self.rng);
             }
             for i in 0..6 {
-                self.wrench_noise[i] = self.model.noise.draw(&mut self.rng);
+                // Drawn for every component, so that the sequence does not depend on the mask.
+                let n = self.model.noise.draw(&mut self.rng);
+                self.wrench_noise[i] = if self.model.wrench_noise_components[i] {
+                    n
+                } else {
+                    0.0
+                };
             }
             self.draw_time = t;
         }

@@ -23,10 +23,11 @@
 //! A q̈ = b,  A = J_eᵀ W_e J_e + Σ J_cᵀ W_c J_c + W_v,  b = J_eᵀ W_e (ẍ_c − J̇_e q̇) + Σ J_cᵀ W_c ẍ_cc
 //! ```
 //!
-//! with the additional joint-space tasks ([`JointLimitAvoidance`], P5.2.5, and
-//! [`PostureTask`]; J_c rows of the identity, J̇_c = 0), W_e diagonal in world axes (≥ 0),
-//! W_v diagonal (> 0, so A is positive definite even at a singularity), solved by Cholesky in
-//! place. The torque is the linearising inverse dynamics (P5.2.13) of the estimated model,
+//! with the additional tasks ([`JointLimitAvoidance`], P5.2.5, [`PostureTask`] and
+//! [`SelfMotionDamping`] on joints, J_c rows of the identity, J̇_c = 0; [`ToolOrientationTask`]
+//! on the tool's angular rows; [`SphereAvoidance`] on link points), W_e diagonal in world axes
+//! (≥ 0), W_v diagonal (> 0, so A is positive definite even at a singularity), solved by
+//! Cholesky in place. The torque is the linearising inverse dynamics (P5.2.13) of the estimated model,
 //!
 //! ```text
 //! τ = M̂ q̈ + ĥ(q, q̇) + f̂(q̇) + J_eᵀ F,      f̂_i = c_v,i q̇_i + c_c,i sign(q̇_i)
@@ -35,6 +36,12 @@
 //! which cancels the interaction term of the plant `M q̈ + h + f = τ − J_eᵀ F` (P5.2.12; the
 //! crate's [`crate::CompliantPlant`] writes it `+ J_pᵀ w`, w = −F). The tool frame must be the
 //! frame at which the plant measures the wrench.
+//!
+//! The selection, impedance and desired wrench may change at given times (the segments of a
+//! task file, [`HybridSegment`], [`AhicController::from_task_file`]); the constraint frame
+//! stays. The logged signals are, in {C}, the pose error on all six axes
+//! (`ahic_pose_error_<axis>`), `F_d − F` on all six (`ahic_force_error_<axis>`, F_d = 0 on
+//! position axes) and the active segment (`ahic_segment`).
 //!
 //! Shapes: q, q̇, τ (nv, nq = nv); no controller state. Allocation: none per evaluation of
 //! [`Controller::torque`] after [`AhicController::new`] (buffers preallocated).
@@ -46,23 +53,44 @@
 //! [`ControlError::MissingMeasurement`] when the task has force axes (or the measured wrench is
 //! needed for the impedance) and no wrench is measured; model errors.
 
+mod adaptive;
+mod cartesian_tasks;
 mod reference;
+mod resolution;
+mod schedule;
 mod tasks;
 
+pub use adaptive::{AdaptationGains, AdaptiveAhicController};
+pub use cartesian_tasks::{LinkPoint, Sphere, SphereAvoidance, ToolOrientationTask};
 pub use reference::CartesianReference;
-pub use tasks::{JointLimitAvoidance, PostureTask};
+pub use schedule::HybridSegment;
+pub use tasks::{JointLimitAvoidance, PostureTask, SelfMotionDamping};
 
 use std::sync::Arc;
 
-use nalgebra::{DMatrix, DVector, Matrix6, Vector6};
-use tether_constrained::{frame_kinematics, orientation_error, HybridTask};
+use nalgebra::{DMatrix, Isometry3, Matrix6, Vector6};
+use tether_constrained::{frame_kinematics, orientation_error, ConstraintFrame, HybridTask};
 use tether_rbd::{rnea, Data, FrameId, Model};
 
 use crate::controller::{Controller, Measurement};
 use crate::error::{check_finite, check_len};
-use crate::ControlError;
+use crate::{CartesianQuintic, ControlError, TaskFile};
 
-use tasks::{cholesky_solve_in_place, positive, weights};
+use cartesian_tasks::ResolvedSpheres;
+use resolution::{Resolution, ToolKinematics};
+use schedule::check_vector6;
+use tasks::{positive, weights};
+
+/// sign(x) with sign(0) = 0 (Coulomb friction).
+fn sign(x: f64) -> f64 {
+    if x > 0.0 {
+        1.0
+    } else if x < 0.0 {
+        -1.0
+    } else {
+        0.0
+    }
+}
 
 /// Names of the constraint-frame axes in order.
 const AXES: [&str; 6] = ["x", "y", "z", "rx", "ry", "rz"];
@@ -78,18 +106,29 @@ pub struct Impedance {
     pub stiffness: Vector6<f64>,
 }
 
-/// Everything one evaluation of the AHIC law computes.
+/// The tool and its task at one instant (world axes unless said).
 #[derive(Debug, Clone, Copy)]
-struct CartesianState {
-    r6: Matrix6<f64>,
-    error: Vector6<f64>,
-    /// F exerted by the tool on the environment (world axes).
-    force: Vector6<f64>,
-    /// F_d (world axes).
-    force_desired: Vector6<f64>,
-    force_axis: [bool; 6],
-    target: Vector6<f64>,
-    bias: Vector6<f64>,
+pub(crate) struct ToolState {
+    pub pose: Isometry3<f64>,
+    pub twist: Vector6<f64>,
+    pub bias: Vector6<f64>,
+    pub r6: Matrix6<f64>,
+    /// `[p_d − p; e_o(Q_d, Q)]`.
+    pub error: Vector6<f64>,
+    pub twist_desired: Vector6<f64>,
+    pub accel_desired: Vector6<f64>,
+    /// F exerted by the tool on the environment.
+    pub force: Vector6<f64>,
+    /// F_d.
+    pub force_desired: Vector6<f64>,
+    pub segment: usize,
+}
+
+impl ToolState {
+    /// A world vector in {C} axes.
+    pub fn in_c(&self, x: &Vector6<f64>) -> Vector6<f64> {
+        self.r6.transpose() * x
+    }
 }
 
 /// The AHIC controller with damped least-squares redundancy resolution (module docs).
@@ -98,39 +137,15 @@ pub struct AhicController<R> {
     model: Arc<Model>,
     data: Data,
     tool: FrameId,
-    task: HybridTask,
-    impedance: Impedance,
-    desired_wrench: Vector6<f64>,
+    frame: ConstraintFrame,
+    segments: Vec<HybridSegment>,
     reference: R,
-    task_weight: Vector6<f64>,
-    damping_weight: Vec<f64>,
-    joint_limits: Option<JointLimitAvoidance>,
-    posture: Option<PostureTask>,
+    dls: Resolution,
     viscous: Vec<f64>,
     coulomb: Vec<f64>,
     jac: DMatrix<f64>,
     zero: Vec<f64>,
-    a: DMatrix<f64>,
-    b: DVector<f64>,
     qdd: Vec<f64>,
-}
-
-fn check_vector6(
-    name: &'static str,
-    x: &Vector6<f64>,
-    ok: impl Fn(usize, f64) -> bool,
-    reason: &'static str,
-) -> Result<(), ControlError> {
-    for (k, &value) in x.iter().enumerate() {
-        if !(value.is_finite() && ok(k, value)) {
-            return Err(ControlError::InvalidGain {
-                name,
-                value,
-                reason,
-            });
-        }
-    }
-    Ok(())
 }
 
 impl<R: CartesianReference> AhicController<R> {
@@ -139,7 +154,8 @@ impl<R: CartesianReference> AhicController<R> {
     /// environment), desired motion `reference`, task weights `task_weight` (W_e, diagonal in
     /// world axes, ≥ 0) and DLS damping `damping_weight` (W_v, nv, > 0). No additional tasks
     /// and no friction: see [`Self::with_joint_limits`], [`Self::with_posture`],
-    /// [`Self::with_friction`].
+    /// [`Self::with_tool_orientation`], [`Self::with_sphere_avoidance`],
+    /// [`Self::with_self_motion_damping`], [`Self::with_friction`].
     ///
     /// # Errors
     /// See the module documentation.
@@ -154,28 +170,59 @@ impl<R: CartesianReference> AhicController<R> {
         task_weight: Vector6<f64>,
         damping_weight: &[f64],
     ) -> Result<Self, ControlError> {
+        let segment = HybridSegment {
+            end: f64::INFINITY,
+            selection: task.selection,
+            impedance,
+            wrench: desired_wrench,
+        };
+        Self::with_segments(
+            model,
+            tool,
+            task.frame,
+            vec![segment],
+            reference,
+            task_weight,
+            damping_weight,
+        )
+    }
+
+    /// The controller with a selection, impedance and desired wrench per segment (segment k
+    /// active from the end of segment k − 1, the first from −∞, the last after its end), in
+    /// the constraint frame `frame`; the other arguments as in [`Self::new`].
+    ///
+    /// # Errors
+    /// As [`Self::new`] for every segment; [`ControlError::InvalidOption`] for no segment or
+    /// segment ends that do not increase.
+    pub fn with_segments(
+        model: impl Into<Arc<Model>>,
+        tool: &str,
+        frame: ConstraintFrame,
+        segments: Vec<HybridSegment>,
+        reference: R,
+        task_weight: Vector6<f64>,
+        damping_weight: &[f64],
+    ) -> Result<Self, ControlError> {
         let model = model.into();
         let nv = model.nv();
         check_len("q (nq must equal nv)", nv, model.nq())?;
-        let force_axis = task.selection.force_flags();
-        check_vector6(
-            "M_d",
-            &impedance.mass,
-            |_, v| v > 0.0,
-            "must be finite and > 0",
-        )?;
-        check_vector6(
-            "B_d",
-            &impedance.damping,
-            |_, v| v > 0.0,
-            "must be finite and > 0",
-        )?;
-        check_vector6(
-            "K_d",
-            &impedance.stiffness,
-            |k, v| v > 0.0 || (force_axis[k] && v == 0.0),
-            "must be finite and > 0 on position axes (>= 0 on force axes)",
-        )?;
+        if segments.is_empty() {
+            return Err(ControlError::InvalidOption {
+                name: "hybrid segments",
+                value: 0.0,
+                reason: "need at least one segment",
+            });
+        }
+        for (k, s) in segments.iter().enumerate() {
+            s.validate()?;
+            if k > 0 && (s.end.is_nan() || s.end <= segments[k - 1].end) {
+                return Err(ControlError::InvalidOption {
+                    name: "segment end",
+                    value: s.end,
+                    reason: "segment ends must increase",
+                });
+            }
+        }
         check_vector6(
             "W_e",
             &task_weight,
@@ -186,25 +233,18 @@ impl<R: CartesianReference> AhicController<R> {
         for &w in damping_weight {
             positive("W_v", w)?;
         }
-        check_finite("desired wrench F_d", desired_wrench.as_slice())?;
         let tool = model.frame_id(tool)?;
         Ok(Self {
             data: Data::new(&model),
             tool,
-            task,
-            impedance,
-            desired_wrench,
+            frame,
+            segments,
             reference,
-            task_weight,
-            damping_weight: damping_weight.to_vec(),
-            joint_limits: None,
-            posture: None,
+            dls: Resolution::new(task_weight, damping_weight),
             viscous: vec![0.0; nv],
             coulomb: vec![0.0; nv],
             jac: DMatrix::zeros(6, nv),
             zero: vec![0.0; nv],
-            a: DMatrix::zeros(nv, nv),
-            b: DVector::zeros(nv),
             qdd: vec![0.0; nv],
             model,
         })
@@ -216,7 +256,7 @@ impl<R: CartesianReference> AhicController<R> {
     /// [`JointLimitAvoidance::validate`].
     pub fn with_joint_limits(mut self, limits: JointLimitAvoidance) -> Result<Self, ControlError> {
         limits.validate(self.model.nv())?;
-        self.joint_limits = Some(limits);
+        self.dls.joint_limits = Some(limits);
         Ok(self)
     }
 
@@ -226,7 +266,44 @@ impl<R: CartesianReference> AhicController<R> {
     /// [`PostureTask::validate`].
     pub fn with_posture(mut self, posture: PostureTask) -> Result<Self, ControlError> {
         posture.validate(self.model.nv())?;
-        self.posture = Some(posture);
+        self.dls.posture = Some(posture);
+        Ok(self)
+    }
+
+    /// The same controller with joint-velocity damping of the self-motion as an additional
+    /// task.
+    ///
+    /// # Errors
+    /// [`SelfMotionDamping::validate`].
+    pub fn with_self_motion_damping(
+        mut self,
+        damping: SelfMotionDamping,
+    ) -> Result<Self, ControlError> {
+        damping.validate(self.model.nv())?;
+        self.dls.self_motion = Some(damping);
+        Ok(self)
+    }
+
+    /// The same controller with the tool orientation as an additional task.
+    ///
+    /// # Errors
+    /// [`ToolOrientationTask::validate`].
+    pub fn with_tool_orientation(
+        mut self,
+        orientation: ToolOrientationTask,
+    ) -> Result<Self, ControlError> {
+        orientation.validate()?;
+        self.dls.orientation = Some(orientation);
+        Ok(self)
+    }
+
+    /// The same controller keeping link points away from spheres.
+    ///
+    /// # Errors
+    /// [`ControlError::InvalidGain`] for radii, d_0, K_p, K_v ≤ 0 or a negative weight;
+    /// `NonFinite` for centres and offsets; a model error for an unknown frame.
+    pub fn with_sphere_avoidance(mut self, spheres: SphereAvoidance) -> Result<Self, ControlError> {
+        self.dls.spheres = Some(ResolvedSpheres::new(&self.model, spheres)?);
         Ok(self)
     }
 
@@ -244,14 +321,46 @@ impl<R: CartesianReference> AhicController<R> {
         Ok(self)
     }
 
-    /// The hybrid task.
-    pub fn task(&self) -> &HybridTask {
-        &self.task
+    /// The adaptive AHIC on the same tasks (see [`AdaptiveAhicController`]).
+    ///
+    /// # Errors
+    /// [`AdaptiveAhicController::new`].
+    pub fn adaptive(
+        self,
+        gains: AdaptationGains,
+    ) -> Result<AdaptiveAhicController<R>, ControlError> {
+        AdaptiveAhicController::new(self, gains)
+    }
+
+    /// The hybrid task (constraint frame and selection) active at `t`.
+    pub fn task_at(&self, t: f64) -> HybridTask {
+        let k = schedule::active(&self.segments, t);
+        HybridTask::new(self.frame, self.segments[k].selection)
+    }
+
+    /// The segments (one for [`Self::new`]).
+    pub fn segments(&self) -> &[HybridSegment] {
+        &self.segments
+    }
+
+    /// The estimated model.
+    pub fn model(&self) -> &Arc<Model> {
+        &self.model
     }
 
     /// The joint acceleration q̈ of the last [`Controller::torque`] evaluation.
     pub fn last_acceleration(&self) -> &[f64] {
         &self.qdd
+    }
+
+    /// The smallest clearance `|p − c| − r` between the link points and the spheres of the
+    /// sphere-avoidance task at the configuration of the last evaluation (`None` without the
+    /// task).
+    pub fn last_sphere_clearance(&self) -> Option<f64> {
+        self.dls
+            .spheres
+            .as_ref()
+            .map(|s| s.clearance(&self.model, &self.data))
     }
 
     /// The manipulability of the tool Jacobian J (6 × nv, world-aligned) of the last
@@ -269,12 +378,12 @@ impl<R: CartesianReference> AhicController<R> {
         gram.determinant().max(0.0).sqrt()
     }
 
-    /// Kinematics of the estimated model, the measured wrench and the target acceleration ẍ_c.
-    fn cartesian_state(
+    /// Kinematics of the estimated model, the reference and the measured wrench at t.
+    pub(crate) fn tool_state(
         &mut self,
         t: f64,
         m: &Measurement<'_>,
-    ) -> Result<CartesianState, ControlError> {
+    ) -> Result<ToolState, ControlError> {
         let nv = self.model.nv();
         check_len("q", nv, m.q.len())?;
         check_len("v", nv, m.v.len())?;
@@ -292,12 +401,14 @@ impl<R: CartesianReference> AhicController<R> {
         for i in 0..6 {
             twist[i] = (0..nv).map(|j| self.jac[(i, j)] * m.v[j]).sum();
         }
-        let (desired, twist_d, accel_d) = self.reference.desired(t);
+        let (desired, twist_desired, accel_desired) = self.reference.desired(t);
         check_finite("desired pose", desired.translation.vector.as_slice())?;
         check_finite("desired pose", desired.rotation.coords.as_slice())?;
-        check_finite("desired twist", twist_d.as_slice())?;
-        check_finite("desired acceleration", accel_d.as_slice())?;
-        let force_axis = self.task.selection.force_flags();
+        check_finite("desired twist", twist_desired.as_slice())?;
+        check_finite("desired acceleration", accel_desired.as_slice())?;
+        let segment = schedule::active(&self.segments, t);
+        let seg = &self.segments[segment];
+        let force_axis = seg.selection.force_flags();
         let force = match m.wrench {
             Some(w) => {
                 check_finite("contact wrench", w.as_slice())?;
@@ -310,38 +421,160 @@ impl<R: CartesianReference> AhicController<R> {
             }
             None => Vector6::zeros(),
         };
-        let r = self.task.world_rotation(&pose.rotation).into_inner();
+        let task = HybridTask::new(self.frame, seg.selection);
+        let r = task.world_rotation(&pose.rotation).into_inner();
         let mut r6 = Matrix6::zeros();
         r6.fixed_view_mut::<3, 3>(0, 0).copy_from(&r);
         r6.fixed_view_mut::<3, 3>(3, 3).copy_from(&r);
         let dp = desired.translation.vector - pose.translation.vector;
         let de = orientation_error(&desired.rotation, &pose.rotation);
-        let error = Vector6::new(dp.x, dp.y, dp.z, de.x, de.y, de.z);
-        let force_desired = r6 * self.desired_wrench;
+        Ok(ToolState {
+            pose,
+            twist,
+            bias,
+            r6,
+            error: Vector6::new(dp.x, dp.y, dp.z, de.x, de.y, de.z),
+            twist_desired,
+            accel_desired,
+            force,
+            force_desired: r6 * seg.wrench,
+            segment,
+        })
+    }
+
+    /// The augmented target acceleration ẍ_c (world axes) of the module documentation.
+    fn target_acceleration(&self, s: &ToolState) -> Vector6<f64> {
+        let seg = &self.segments[s.segment];
+        let force_axis = seg.selection.force_flags();
+        let imp = &seg.impedance;
         // In {C}: every matrix of the law is diagonal there.
-        let to_c = |x: &Vector6<f64>| r6.transpose() * x;
-        let (e_c, v_c, vd_c, ad_c) = (to_c(&error), to_c(&twist), to_c(&twist_d), to_c(&accel_d));
-        let (f_c, fd_c) = (to_c(&force), self.desired_wrench);
-        let imp = &self.impedance;
-        let mut target_c = Vector6::zeros();
+        let (e, v, vd, ad) = (
+            s.in_c(&s.error),
+            s.in_c(&s.twist),
+            s.in_c(&s.twist_desired),
+            s.in_c(&s.accel_desired),
+        );
+        let (f, fd) = (s.in_c(&s.force), seg.wrench);
+        let mut target = Vector6::zeros();
         for k in 0..6 {
-            target_c[k] = if force_axis[k] {
-                (-imp.damping[k] * v_c[k] + fd_c[k] - f_c[k]) / imp.mass[k]
+            target[k] = if force_axis[k] {
+                (-imp.damping[k] * v[k] + fd[k] - f[k]) / imp.mass[k]
             } else {
-                ad_c[k]
-                    + (imp.damping[k] * (vd_c[k] - v_c[k]) + imp.stiffness[k] * e_c[k] - f_c[k])
+                ad[k]
+                    + (imp.damping[k] * (vd[k] - v[k]) + imp.stiffness[k] * e[k] - f[k])
                         / imp.mass[k]
             };
         }
-        Ok(CartesianState {
-            r6,
-            error,
-            force,
-            force_desired,
-            force_axis,
-            target: r6 * target_c,
-            bias,
-        })
+        s.r6 * target
+    }
+
+    /// The DLS joint acceleration for the tool rows' target `target` (world axes), into
+    /// `qdd`.
+    pub(crate) fn resolve(
+        &mut self,
+        m: &Measurement<'_>,
+        s: &ToolState,
+        target: &Vector6<f64>,
+        qdd: &mut [f64],
+    ) -> Result<(), ControlError> {
+        let rhs = target - s.bias;
+        let tool = ToolKinematics {
+            pose: &s.pose,
+            twist: &s.twist,
+            bias: &s.bias,
+            jac: &self.jac,
+        };
+        self.dls.solve(
+            &self.model,
+            &mut self.data,
+            (m.q, m.v, &self.zero),
+            tool,
+            &rhs,
+            qdd,
+        )
+    }
+
+    /// `τ_j += f̂_j(q̇_j) + (J_eᵀ F)_j`.
+    pub(crate) fn add_friction_and_interaction(
+        &self,
+        v: &[f64],
+        force: &Vector6<f64>,
+        tau: &mut [f64],
+    ) {
+        for j in 0..v.len() {
+            let sign = sign(v[j]);
+            let mut interaction = 0.0;
+            for k in 0..6 {
+                interaction += self.jac[(k, j)] * force[k];
+            }
+            tau[j] += self.viscous[j] * v[j] + self.coulomb[j] * sign + interaction;
+        }
+    }
+
+    /// The tool Jacobian of the last evaluation.
+    pub(crate) fn jacobian(&self) -> &DMatrix<f64> {
+        &self.jac
+    }
+
+    pub(crate) fn data_mut(&mut self) -> (&Model, &mut Data) {
+        (&self.model, &mut self.data)
+    }
+
+    /// Viscous and Coulomb coefficients of the estimated friction.
+    pub(crate) fn friction(&self) -> (&[f64], &[f64]) {
+        (&self.viscous, &self.coulomb)
+    }
+
+    pub(crate) fn signal_names_of() -> Vec<String> {
+        let mut names: Vec<String> = AXES
+            .iter()
+            .map(|a| format!("ahic_pose_error_{a}"))
+            .collect();
+        names.extend(AXES.iter().map(|a| format!("ahic_force_error_{a}")));
+        names.push("ahic_segment".to_string());
+        names
+    }
+
+    /// The 13 signals of the module documentation.
+    pub(crate) fn write_signals(s: &ToolState, out: &mut [f64]) -> Result<(), ControlError> {
+        check_len("signals", 13, out.len())?;
+        let e = s.in_c(&s.error);
+        let f = s.in_c(&(s.force_desired - s.force));
+        for k in 0..6 {
+            out[k] = e[k];
+            out[6 + k] = f[k];
+        }
+        out[12] = s.segment as f64;
+        Ok(())
+    }
+}
+
+impl AhicController<CartesianQuintic> {
+    /// The controller of a task file: its tool frame and constraint frame, a segment per
+    /// `[[segment]]` (selection, impedance, force) and the Cartesian quintic from `start`
+    /// (the tool pose when the task starts) through the segments' targets
+    /// ([`TaskFile::trajectory`]); W_e and W_v as in [`Self::new`].
+    ///
+    /// # Errors
+    /// [`TaskFile::tool_frame_id`], [`TaskFile::trajectory`], and as [`Self::with_segments`].
+    pub fn from_task_file(
+        model: impl Into<Arc<Model>>,
+        file: &TaskFile,
+        start: &Isometry3<f64>,
+        task_weight: Vector6<f64>,
+        damping_weight: &[f64],
+    ) -> Result<Self, ControlError> {
+        let model = model.into();
+        file.tool_frame_id(&model)?;
+        Self::with_segments(
+            model,
+            &file.config.tool_frame,
+            file.config.constraint_frame,
+            file.hybrid_segments(),
+            file.trajectory(start)?,
+            task_weight,
+            damping_weight,
+        )
     }
 }
 
@@ -359,70 +592,22 @@ impl<R: CartesianReference> Controller for AhicController<R> {
     ) -> Result<(), ControlError> {
         let nv = self.model.nv();
         check_len("tau", nv, tau.len())?;
-        let s = self.cartesian_state(t, m)?;
-        let rhs = s.target - s.bias;
-        // A = J_eᵀ W_e J_e + W_v, b = J_eᵀ W_e (ẍ_c − J̇_e q̇).
-        for i in 0..nv {
-            let mut bi = 0.0;
-            for k in 0..6 {
-                bi += self.jac[(k, i)] * self.task_weight[k] * rhs[k];
-            }
-            self.b[i] = bi;
-            for j in 0..=i {
-                let mut aij = 0.0;
-                for k in 0..6 {
-                    aij += self.jac[(k, i)] * self.task_weight[k] * self.jac[(k, j)];
-                }
-                self.a[(i, j)] = aij;
-                self.a[(j, i)] = aij;
-            }
-            self.a[(i, i)] += self.damping_weight[i];
-        }
-        if let Some(limits) = &self.joint_limits {
-            limits.accumulate(m.q, m.v, &mut self.a, &mut self.b);
-        }
-        if let Some(posture) = &self.posture {
-            posture.accumulate(m.q, m.v, &mut self.a, &mut self.b);
-        }
-        if !cholesky_solve_in_place(&mut self.a, &mut self.b) {
-            return Err(ControlError::NonFinite {
-                what: "Cholesky factor of the DLS matrix",
-            });
-        }
-        self.qdd.copy_from_slice(self.b.as_slice());
+        let s = self.tool_state(t, m)?;
+        let target = self.target_acceleration(&s);
+        let mut qdd = std::mem::take(&mut self.qdd);
+        let solved = self.resolve(m, &s, &target, &mut qdd);
+        self.qdd = qdd;
+        solved?;
         let id = rnea(&self.model, &mut self.data, m.q, m.v, &self.qdd)?;
-        for j in 0..nv {
-            let v = m.v[j];
-            let sign = if v > 0.0 {
-                1.0
-            } else if v < 0.0 {
-                -1.0
-            } else {
-                0.0
-            };
-            let mut interaction = 0.0;
-            for k in 0..6 {
-                interaction += self.jac[(k, j)] * s.force[k];
-            }
-            tau[j] = id[j] + self.viscous[j] * v + self.coulomb[j] * sign + interaction;
-        }
+        tau.copy_from_slice(id.as_slice());
+        self.add_friction_and_interaction(m.v, &s.force, tau);
         check_finite("AHIC torque", tau)
     }
 
     fn signal_names(&self) -> Vec<String> {
-        let force_axis = self.task.selection.force_flags();
-        (0..6)
-            .map(|k| {
-                if force_axis[k] {
-                    format!("ahic_force_error_{}", AXES[k])
-                } else {
-                    format!("ahic_pose_error_{}", AXES[k])
-                }
-            })
-            .collect()
+        Self::signal_names_of()
     }
 
-    /// In {C}: `F_d − F` on force axes, the pose error on position axes.
     fn signals(
         &mut self,
         t: f64,
@@ -430,13 +615,7 @@ impl<R: CartesianReference> Controller for AhicController<R> {
         _x: &[f64],
         out: &mut [f64],
     ) -> Result<(), ControlError> {
-        check_len("signals", 6, out.len())?;
-        let s = self.cartesian_state(t, m)?;
-        let e = s.r6.transpose() * s.error;
-        let f = s.r6.transpose() * (s.force_desired - s.force);
-        for k in 0..6 {
-            out[k] = if s.force_axis[k] { f[k] } else { e[k] };
-        }
-        Ok(())
+        let s = self.tool_state(t, m)?;
+        Self::write_signals(&s, out)
     }
 }

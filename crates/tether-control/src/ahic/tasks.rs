@@ -137,6 +137,39 @@ impl PostureTask {
     }
 }
 
+/// Joint-velocity damping as an additional task, `q̈_c = −K_v q̇` with a weight per joint: the
+/// modified AHIC's bound on the self-motion (§5.1). Resolving redundancy at the acceleration
+/// level leaves the velocity along the self-motion free (nothing in `A q̈ = b` acts on it
+/// once the other tasks hold), so an arm with spare joints can drift along its self-motion
+/// while the tool follows its task; this task damps that velocity. The weights are small
+/// against W_e, so on the tool rows it costs a tracking lag of the order of
+/// `W_c K_v q̇ / (σ² W_e)` (σ a singular value of J_e).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SelfMotionDamping {
+    /// K_v (1/s, > 0).
+    pub kv: f64,
+    /// W_c per joint (nv, ≥ 0).
+    pub weight: Vec<f64>,
+}
+
+impl SelfMotionDamping {
+    /// Checks the length against nv and the values.
+    ///
+    /// # Errors
+    /// `DimensionMismatch`; [`ControlError::InvalidGain`].
+    pub fn validate(&self, nv: usize) -> Result<(), ControlError> {
+        positive("self-motion K_v", self.kv)?;
+        weights("self-motion weight", &self.weight, nv)
+    }
+
+    pub(crate) fn accumulate(&self, v: &[f64], a: &mut DMatrix<f64>, b: &mut DVector<f64>) {
+        for i in 0..v.len() {
+            a[(i, i)] += self.weight[i];
+            b[i] -= self.weight[i] * self.kv * v[i];
+        }
+    }
+}
+
 /// Solves `A x = b` for symmetric positive-definite A in place: A is overwritten by its
 /// Cholesky factor L (lower triangle, `A = L Lᵀ`), b by x (forward then back substitution).
 /// Returns false when a pivot is not positive and finite.
