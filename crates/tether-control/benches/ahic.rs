@@ -3,7 +3,9 @@
 //! the inverse dynamics) on the 7-DOF Franka Panda (`models/panda.urdf`, tool frame `ee`), with
 //! force control along a world-fixed floor normal, the posture and joint-limit tasks and joint
 //! friction active. Seeded states near the arm's home pose (splitmix64), set up outside the timed
-//! closure; each iteration takes the next of 64 states. Run:
+//! closure; each iteration takes the next of 64 states. `adaptive_cycle/panda` is one cycle of
+//! the adaptive AHIC on the same tasks (`torque` and `state_rate` at one instant: the ACT
+//! rates, the DLS solve for q̈_r, the Slotine–Li regressor with 70 parameters, τ and â̇). Run:
 //! `cargo bench -p tether-control --bench ahic`.
 
 use std::hint::black_box;
@@ -13,8 +15,8 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3, Vector6};
 use tether_constrained::{AxisSelection, ConstraintFrame, HybridTask};
 use tether_control::{
-    AhicController, CartesianQuintic, Controller, Impedance, JointLimitAvoidance, Measurement,
-    PostureTask, SplitMix64,
+    AdaptationGains, AhicController, CartesianQuintic, Controller, Impedance, JointLimitAvoidance,
+    Measurement, PostureTask, SplitMix64,
 };
 use tether_rbd::{forward_kinematics, frame_placement, Data, Model};
 
@@ -24,7 +26,7 @@ const STATES: usize = 64;
 type State = ([f64; 7], [f64; 7], f64, Vector6<f64>);
 const HOME: [f64; 7] = [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785];
 
-fn bench_ahic(c: &mut Criterion) {
+fn panda_ahic() -> AhicController<CartesianQuintic> {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/panda.urdf");
     let model = Arc::new(Model::from_urdf_file(path).unwrap());
     let mut data = Data::new(&model);
@@ -44,7 +46,7 @@ fn bench_ahic(c: &mut Criterion) {
         damping: Vector6::new(40.0, 40.0, 200.0, 40.0, 40.0, 40.0),
         stiffness: Vector6::repeat(400.0),
     };
-    let mut controller = AhicController::new(
+    AhicController::new(
         Arc::clone(&model),
         "ee",
         task,
@@ -71,10 +73,13 @@ fn bench_ahic(c: &mut Criterion) {
     })
     .unwrap()
     .with_friction(&[0.1; 7], &[0.05; 7])
-    .unwrap();
+    .unwrap()
+}
+
+fn states() -> Vec<State> {
     let mut rng = SplitMix64(7);
     let mut draw = |scale: f64| scale * (2.0 * rng.uniform() - 1.0);
-    let states: Vec<State> = (0..STATES)
+    (0..STATES)
         .map(|_| {
             let q: [f64; 7] = std::array::from_fn(|i| HOME[i] + draw(0.2));
             let v: [f64; 7] = std::array::from_fn(|_| draw(0.5));
@@ -82,7 +87,12 @@ fn bench_ahic(c: &mut Criterion) {
             let wrench = Vector6::new(draw(1.0), draw(1.0), 10.0 + draw(2.0), 0.0, 0.0, 0.0);
             (q, v, t, wrench)
         })
-        .collect();
+        .collect()
+}
+
+fn bench_ahic(c: &mut Criterion) {
+    let mut controller = panda_ahic();
+    let states = states();
     let mut tau = [0.0; 7];
     let mut k = 0;
     c.bench_function("ahic_cycle/panda", |b| {
@@ -101,5 +111,40 @@ fn bench_ahic(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, bench_ahic);
+fn bench_adaptive(c: &mut Criterion) {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/panda.urdf");
+    let model = Model::from_urdf_file(path).unwrap();
+    let initial = AdaptationGains::parameters_of(&model, None);
+    let gains = AdaptationGains {
+        lambda: Vector6::repeat(20.0),
+        kd: vec![30.0; 7],
+        gamma: vec![2.0; initial.len()],
+        initial_parameters: initial,
+        friction: false,
+    };
+    let mut controller = panda_ahic().adaptive(gains).unwrap();
+    let mut x = vec![0.0; controller.state_dim()];
+    controller.initial_state(&mut x);
+    let states = states();
+    let mut tau = [0.0; 7];
+    let mut dx = vec![0.0; x.len()];
+    let mut k = 0;
+    c.bench_function("adaptive_cycle/panda", |b| {
+        b.iter(|| {
+            let (q, v, t, wrench) = &states[k % STATES];
+            k += 1;
+            let m = Measurement {
+                q,
+                v,
+                lambda: None,
+                wrench: Some(wrench),
+            };
+            controller.torque(*t, &m, &x, &mut tau).unwrap();
+            controller.state_rate(*t, &m, &x, &mut dx).unwrap();
+            black_box((&tau, &dx));
+        })
+    });
+}
+
+criterion_group!(benches, bench_ahic, bench_adaptive);
 criterion_main!(benches);

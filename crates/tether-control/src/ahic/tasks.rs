@@ -137,13 +137,15 @@ impl PostureTask {
     }
 }
 
-/// Joint-velocity damping as an additional task, `q̈_c = −K_v q̇` with a weight per joint: the
-/// modified AHIC's bound on the self-motion (§5.1). Resolving redundancy at the acceleration
-/// level leaves the velocity along the self-motion free (nothing in `A q̈ = b` acts on it
-/// once the other tasks hold), so an arm with spare joints can drift along its self-motion
-/// while the tool follows its task; this task damps that velocity. The weights are small
-/// against W_e, so on the tool rows it costs a tracking lag of the order of
-/// `W_c K_v q̇ / (σ² W_e)` (σ a singular value of J_e).
+/// Joint-velocity damping as an additional task, `q̈_c = −K_v q̇` with a weight per joint
+/// (§5.1: the control of the self-motion). Resolving redundancy at the acceleration level
+/// leaves the velocity along the self-motion free (nothing in `A q̈ = b` acts on it once the
+/// other tasks hold), so an arm with spare joints drifts along its self-motion while the tool
+/// follows its task; this task damps that velocity. It does not give the self-motion a place
+/// to return to: a closed tool path still leaves a small net self-motion per period, which a
+/// weak [`PostureTask`] removes (crates/tether-control/tests/ahic_tasks.rs measures both).
+/// The weights are small against W_e, so on the tool rows it costs a tracking lag of the
+/// order of `W_c K_v q̇ / (σ² W_e)` (σ a singular value of J_e).
 #[derive(Debug, Clone, PartialEq)]
 pub struct SelfMotionDamping {
     /// K_v (1/s, > 0).
