@@ -58,7 +58,7 @@ use crate::Impedance;
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3, Vector6};
 use serde::Deserialize;
 use tether_constrained::{AxisControl, AxisSelection, ConstraintFrame, HybridTask};
-use tether_rbd::{FrameId, Model};
+use tether_rbd::{FrameId, JointKind, Model};
 use toml::{Spanned, Value};
 
 use crate::cartesian_trajectory::CartesianQuintic;
@@ -91,6 +91,8 @@ pub struct TaskSegment {
     pub force: Vector6<f64>,
     /// The line of the segment's `[[segment]]` header (or first key).
     pub line: usize,
+    /// The line of the segment's `position`.
+    pub position_line: usize,
 }
 
 /// A parsed task file (module documentation).
@@ -102,6 +104,39 @@ pub struct TaskFile {
     pub segments: Vec<TaskSegment>,
     source: String,
     tool_frame_line: usize,
+}
+
+/// The world origin of the first joint of the chain to `frame` and a bound on the distance of
+/// the frame from it (see [`TaskFile::check_reach`]); `None` with a free-flyer or an unbounded
+/// prismatic joint.
+fn reach_bound(model: &Model, frame: FrameId) -> Option<(Vector3<f64>, f64)> {
+    let f = model.frame(frame);
+    let mut reach = f.body_from_frame.translation.vector.norm();
+    let mut body = f.body;
+    let mut origin = None;
+    while body.0 != 0 {
+        let parent = model.parent(body);
+        let joint = model.parent_from_joint(body).translation.vector;
+        match model.joint_kind(body) {
+            JointKind::FreeFlyer => return None,
+            JointKind::Prismatic { .. } => {
+                let p = model.joint_properties(body);
+                let travel = p.lower.abs().max(p.upper.abs());
+                if !travel.is_finite() {
+                    return None;
+                }
+                reach += travel;
+            }
+            JointKind::Revolute { .. } => {}
+        }
+        if parent.0 == 0 {
+            origin = Some(joint);
+        } else {
+            reach += joint.norm();
+        }
+        body = parent;
+    }
+    origin.map(|o| (o, reach))
 }
 
 #[derive(Deserialize)]
@@ -488,6 +523,7 @@ impl TaskFile {
                 impedance,
                 force,
                 line,
+                position_line: report.line(s.position.span().start),
             });
         }
         Ok(Self {
@@ -556,6 +592,40 @@ impl TaskFile {
     /// The hybrid task (constraint frame and selection) active at `t`.
     pub fn hybrid_task_at(&self, t: f64) -> HybridTask {
         HybridTask::new(self.config.constraint_frame, self.selection_at(t))
+    }
+
+    /// Checks every target position against a bound on the reach of the tool frame in `model`:
+    /// the distance from the first joint's origin (fixed in the world) is at most the sum of
+    /// the joint offsets down the chain, the tool frame's offset and, for prismatic joints,
+    /// their largest travel. A target beyond it cannot be reached (the arm would stretch
+    /// through its singularity towards it); targets inside may still be unreachable. Chains
+    /// with a free-flyer are not checked. [`crate::AhicController::from_task_file`] calls it.
+    ///
+    /// # Errors
+    /// [`Self::tool_frame_id`]; [`ControlError::TaskFile`] at the `position` of the first
+    /// segment whose target is beyond the bound.
+    pub fn check_reach(&self, model: &Model) -> Result<(), ControlError> {
+        let frame = self.tool_frame_id(model)?;
+        let Some((origin, reach)) = reach_bound(model, frame) else {
+            return Ok(());
+        };
+        for (k, s) in self.segments.iter().enumerate() {
+            let distance = (s.target.translation.vector - origin).norm();
+            if distance > reach {
+                return Err(ControlError::TaskFile {
+                    file: self.source.clone(),
+                    line: s.position_line,
+                    field: "position".to_string(),
+                    message: format!(
+                        "segment {k}: the target is {distance:.4} m from the first joint of \
+                         `{}`, beyond the reach bound {reach:.4} m of model `{}`",
+                        self.config.tool_frame,
+                        model.name()
+                    ),
+                });
+            }
+        }
+        Ok(())
     }
 
     /// The id of the tool frame in `model`.

@@ -636,3 +636,50 @@ fn a_constraint_frame_moving_with_the_tool_gives_the_same_contact() {
     assert!((fz + PUSH).abs() < 1e-6, "final fz {fz}");
     assert!(ex < 1e-7, "{ex}");
 }
+
+#[test]
+fn a_target_outside_the_workspace_is_no_nan() {
+    // A reference closure is not checked against the workspace (a task file is:
+    // `TaskFile::check_reach`). Documented behaviour for a target 5 m away (reach 3 m): the
+    // damped least squares keeps every q̈ finite through the stretched singularity, but the
+    // impedance asks for K_d · 2 m of acceleration there and the arm swings through it
+    // violently (measured joint speeds up to 58 rad/s); the run ends with every logged value
+    // finite.
+    let model = planar3();
+    let start = tip(&model, &Q0);
+    let target = Isometry3::from_parts(Translation3::new(5.0, 0.0, 0.0), start.rotation);
+    let reference = move |_t: f64| (target, Vector6::zeros(), Vector6::zeros());
+    let task = HybridTask::new(
+        ConstraintFrame::World(UnitQuaternion::identity()),
+        AxisSelection::all_position(),
+    );
+    let ctrl = AhicController::new(
+        Arc::clone(&model),
+        "tip",
+        task,
+        impedance(),
+        Vector6::zeros(),
+        reference,
+        Vector6::new(1.0, 1.0, 1.0, 0.0, 0.0, 0.0),
+        &[1e-3; 3],
+    )
+    .unwrap();
+    let options = SimulationOptions {
+        t_end: 5.0,
+        sampling: Sampling::ZeroOrderHold { rate_hz: 1000.0 },
+        log_rate_hz: 100.0,
+        ..Default::default()
+    };
+    let mut sim = ClosedLoop::new(floor_at(&model, -10.0), ctrl, options).unwrap();
+    let log = sim.run(&Q0, &[0.0; 3]).map_err(|f| f.error).unwrap();
+    assert!(log.values.iter().all(|x| x.is_finite()));
+    let speed = ["v_joint1", "v_joint2", "v_joint3"]
+        .iter()
+        .map(|n| max_abs(&log, n))
+        .fold(0.0, f64::max);
+    let ex = log.column("ahic_pose_error_x").unwrap();
+    let closest = ex.iter().fold(f64::INFINITY, |m: f64, x| m.min(*x));
+    println!("max joint speed {speed:.1} rad/s, closest approach e_x {closest:.4} m");
+    // The tip never gets closer than the reach allows.
+    assert!(closest >= 2.0 - 1e-9, "{closest}");
+}

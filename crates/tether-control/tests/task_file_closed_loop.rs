@@ -148,3 +148,41 @@ fn a_task_file_for_another_robot_is_a_typed_error() {
         other => panic!("{other:?}"),
     }
 }
+
+#[test]
+fn a_target_beyond_the_reach_is_a_typed_error_at_its_position() {
+    // planar3: first joint at the origin, three 1 m links and the tip at the end of link 3;
+    // reach bound 3 m. The wall task's second segment moved to x = 3.5 m.
+    let model = Arc::new(Model::from_urdf_file(path("planar3.urdf")).unwrap());
+    let text = std::fs::read_to_string(path("tasks/planar3_surface.toml")).unwrap();
+    let far = text.replacen(
+        "position = [1.0, 0.0, 1.4]",
+        "position = [3.5, 0.0, 1.4]",
+        1,
+    );
+    assert_ne!(far, text);
+    let line = 1 + far[..far.find("[3.5, 0.0, 1.4]").unwrap()]
+        .matches('\n')
+        .count();
+    let file = TaskFile::parse(&far).unwrap();
+    assert!(TaskFile::parse(&text).unwrap().check_reach(&model).is_ok());
+    match AhicController::from_task_file(
+        Arc::clone(&model),
+        &file,
+        &Isometry3::identity(),
+        Vector6::repeat(1.0),
+        &[1e-6; 3],
+    ) {
+        Err(ControlError::TaskFile {
+            line: l,
+            field,
+            message,
+            ..
+        }) => {
+            println!("{message}");
+            assert_eq!((l, field.as_str()), (line, "position"));
+            assert!(message.contains("segment 1"), "{message}");
+        }
+        other => panic!("{other:?}"),
+    }
+}

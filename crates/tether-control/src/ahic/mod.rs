@@ -556,7 +556,8 @@ impl AhicController<CartesianQuintic> {
     /// ([`TaskFile::trajectory`]); W_e and W_v as in [`Self::new`].
     ///
     /// # Errors
-    /// [`TaskFile::tool_frame_id`], [`TaskFile::trajectory`], and as [`Self::with_segments`].
+    /// [`TaskFile::check_reach`] (an unknown tool frame, a target beyond the reach),
+    /// [`TaskFile::trajectory`], and as [`Self::with_segments`].
     pub fn from_task_file(
         model: impl Into<Arc<Model>>,
         file: &TaskFile,
@@ -565,7 +566,7 @@ impl AhicController<CartesianQuintic> {
         damping_weight: &[f64],
     ) -> Result<Self, ControlError> {
         let model = model.into();
-        file.tool_frame_id(&model)?;
+        file.check_reach(&model)?;
         Self::with_segments(
             model,
             &file.config.tool_frame,
