@@ -90,12 +90,11 @@ fn states() -> Vec<State> {
         .collect()
 }
 
-fn bench_ahic(c: &mut Criterion) {
-    let mut controller = panda_ahic();
+/// Benchmarks `cycle(t, measurement)` over the seeded states, the next state per iteration.
+fn bench_cycle(c: &mut Criterion, name: &str, mut cycle: impl FnMut(f64, &Measurement<'_>)) {
     let states = states();
-    let mut tau = [0.0; 7];
     let mut k = 0;
-    c.bench_function("ahic_cycle/panda", |b| {
+    c.bench_function(name, |b| {
         b.iter(|| {
             let (q, v, t, wrench) = &states[k % STATES];
             k += 1;
@@ -105,9 +104,17 @@ fn bench_ahic(c: &mut Criterion) {
                 lambda: None,
                 wrench: Some(wrench),
             };
-            controller.torque(*t, &m, &[], &mut tau).unwrap();
-            black_box(&tau);
+            cycle(*t, &m);
         })
+    });
+}
+
+fn bench_ahic(c: &mut Criterion) {
+    let mut controller = panda_ahic();
+    let mut tau = [0.0; 7];
+    bench_cycle(c, "ahic_cycle/panda", |t, m| {
+        controller.torque(t, m, &[], &mut tau).unwrap();
+        black_box(&tau);
     });
 }
 
@@ -125,24 +132,12 @@ fn bench_adaptive(c: &mut Criterion) {
     let mut controller = panda_ahic().adaptive(gains).unwrap();
     let mut x = vec![0.0; controller.state_dim()];
     controller.initial_state(&mut x);
-    let states = states();
     let mut tau = [0.0; 7];
     let mut dx = vec![0.0; x.len()];
-    let mut k = 0;
-    c.bench_function("adaptive_cycle/panda", |b| {
-        b.iter(|| {
-            let (q, v, t, wrench) = &states[k % STATES];
-            k += 1;
-            let m = Measurement {
-                q,
-                v,
-                lambda: None,
-                wrench: Some(wrench),
-            };
-            controller.torque(*t, &m, &x, &mut tau).unwrap();
-            controller.state_rate(*t, &m, &x, &mut dx).unwrap();
-            black_box((&tau, &dx));
-        })
+    bench_cycle(c, "adaptive_cycle/panda", |t, m| {
+        controller.torque(t, m, &x, &mut tau).unwrap();
+        controller.state_rate(t, m, &x, &mut dx).unwrap();
+        black_box((&tau, &dx));
     });
 }
 

@@ -10,7 +10,7 @@ use tether_control::{
     CompliantPlant, ControlError, Controller, ForceNoise, Measurement, Sampling, Sensed,
     SensorModel, SimulationLog, SimulationOptions, TaskFile,
 };
-use tether_rbd::{crba, forward_kinematics, frame_placement, BodyId, Data, Inertia, Model};
+use tether_rbd::{crba, BodyId, Data, Inertia, Model};
 use tether_test_support::{allocations, CountingAllocator};
 
 /// Γ (the same for every parameter).
@@ -26,12 +26,11 @@ const Q0: [f64; 3] = [
     -5.0 * std::f64::consts::FRAC_PI_6,
 ];
 
-fn model_path(name: &str) -> String {
-    format!("{}/../../models/{name}", env!("CARGO_MANIFEST_DIR"))
-}
+mod support;
+use support::model_path;
 
 fn planar3() -> Arc<Model> {
-    Arc::new(Model::from_urdf_file(model_path("planar3.urdf")).unwrap())
+    support::model("planar3.urdf")
 }
 
 /// The plant: link masses and inertias 30 % (link 2) and 60 % (link 3) above the model's.
@@ -47,9 +46,7 @@ fn task() -> TaskFile {
 }
 
 fn start_pose(model: &Model) -> nalgebra::Isometry3<f64> {
-    let mut data = Data::new(model);
-    forward_kinematics(model, &mut data, &Q0, None, None).unwrap();
-    frame_placement(model, &data, model.frame_id("tip").unwrap())
+    support::placement(model, "tip", &Q0)
 }
 
 fn gains(model: &Model, gamma: f64) -> AdaptationGains {

@@ -6,12 +6,14 @@ use std::sync::Arc;
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector6};
 use tether_constrained::{AxisSelection, ConstraintFrame, HybridTask};
 use tether_control::{
-    AhicController, CartesianQuintic, ClosedLoop, CompliantPlant, ControlError, Controller,
-    Impedance, JointLimitAvoidance, Measurement, PostureTask, Sampling, SimulationLog,
+    AhicController, CartesianQuintic, CartesianReference, ClosedLoop, CompliantPlant, ControlError,
+    Controller, Impedance, JointLimitAvoidance, Measurement, PostureTask, Sampling, SimulationLog,
     SimulationOptions, SpringDamperSurface,
 };
-use tether_rbd::{forward_kinematics, frame_placement, Data, Model};
+use tether_rbd::Model;
 use tether_test_support::{allocations, CountingAllocator};
+
+mod support;
 
 #[global_allocator]
 static GLOBAL: CountingAllocator = CountingAllocator;
@@ -22,14 +24,35 @@ const PUSH: f64 = -20.0;
 const FLOOR_STIFFNESS: f64 = 1e4;
 
 fn planar3() -> Arc<Model> {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/planar3.urdf");
-    Arc::new(Model::from_urdf_file(path).unwrap())
+    support::model("planar3.urdf")
 }
 
 fn tip(model: &Model, q: &[f64]) -> Isometry3<f64> {
-    let mut data = Data::new(model);
-    forward_kinematics(model, &mut data, q, None, None).unwrap();
-    frame_placement(model, &data, model.frame_id("tip").unwrap())
+    support::placement(model, "tip", q)
+}
+
+/// Every axis position-controlled, {C} world-aligned, no desired wrench.
+fn position_controller<R: CartesianReference>(
+    model: &Arc<Model>,
+    reference: R,
+    task_weight: Vector6<f64>,
+    damping: f64,
+) -> AhicController<R> {
+    let task = HybridTask::new(
+        ConstraintFrame::World(UnitQuaternion::identity()),
+        AxisSelection::all_position(),
+    );
+    AhicController::new(
+        Arc::clone(model),
+        "tip",
+        task,
+        impedance(),
+        Vector6::zeros(),
+        reference,
+        task_weight,
+        &[damping; 3],
+    )
+    .unwrap()
 }
 
 /// Force along world z (the floor normal), position elsewhere; {C} fixed in the world.
@@ -155,21 +178,7 @@ fn the_position_subspace_yields_as_an_impedance_to_a_tangential_offset() {
         start.rotation,
     );
     let reference = move |_t: f64| (target, Vector6::zeros(), Vector6::zeros());
-    let task = HybridTask::new(
-        ConstraintFrame::World(UnitQuaternion::identity()),
-        AxisSelection::all_position(),
-    );
-    let ctrl = AhicController::new(
-        Arc::clone(&model),
-        "tip",
-        task,
-        impedance(),
-        Vector6::zeros(),
-        reference,
-        Vector6::repeat(1.0),
-        &[1e-6; 3],
-    )
-    .unwrap();
+    let ctrl = position_controller(&model, reference, Vector6::repeat(1.0), 1e-6);
     let options = SimulationOptions {
         t_end: 0.2,
         sampling: Sampling::Continuous,
@@ -196,21 +205,12 @@ fn redundant(limits: bool) -> (f64, f64) {
     let model = planar3();
     let start = tip(&model, &Q0);
     let reference = move |_t: f64| (start, Vector6::zeros(), Vector6::zeros());
-    let task = HybridTask::new(
-        ConstraintFrame::World(UnitQuaternion::identity()),
-        AxisSelection::all_position(),
-    );
-    let mut ctrl = AhicController::new(
-        Arc::clone(&model),
-        "tip",
-        task,
-        impedance(),
-        Vector6::zeros(),
+    let mut ctrl = position_controller(
+        &model,
         reference,
         Vector6::new(1.0, 1.0, 1.0, 0.0, 0.0, 0.0),
-        &[1e-6; 3],
+        1e-6,
     )
-    .unwrap()
     .with_posture(PostureTask {
         q0: vec![0.0, 0.0, -2.0],
         kp: 16.0,
@@ -487,10 +487,6 @@ fn near_the_stretched_singularity_the_damped_least_squares_keeps_the_acceleratio
         start.rotation,
     );
     let reference = move |_t: f64| (target, Vector6::zeros(), Vector6::zeros());
-    let task = HybridTask::new(
-        ConstraintFrame::World(UnitQuaternion::identity()),
-        AxisSelection::all_position(),
-    );
     let manipulability_at = |q: &[f64; 3]| {
         let mut c = controller(&model);
         let m = Measurement {
@@ -511,17 +507,7 @@ fn near_the_stretched_singularity_the_damped_least_squares_keeps_the_acceleratio
         "{stretched:e} {bent:e}"
     );
     let norm_with = |wv: f64| {
-        let mut c = AhicController::new(
-            Arc::clone(&model),
-            "tip",
-            task,
-            impedance(),
-            Vector6::zeros(),
-            reference,
-            Vector6::repeat(1.0),
-            &[wv; 3],
-        )
-        .unwrap();
+        let mut c = position_controller(&model, reference, Vector6::repeat(1.0), wv);
         let mut tau = [0.0; 3];
         let m = Measurement {
             q: &q,
@@ -547,12 +533,9 @@ fn the_7_dof_panda_runs_the_same_controller_against_a_floor() {
     // Any nv ≥ 6: the Panda (7 joints, `ee` frame), all six axes tasked (force along the
     // floor normal, position and orientation elsewhere), a posture at the start with weight
     // 0.01 on the one redundant direction, a 0.1 m slide along y in 1 s, F_d = −10 N along z.
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/panda.urdf");
-    let model = Arc::new(Model::from_urdf_file(path).unwrap());
-    let q0 = [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785];
-    let mut data = Data::new(&model);
-    forward_kinematics(&model, &mut data, &q0, None, None).unwrap();
-    let start = frame_placement(&model, &data, model.frame_id("ee").unwrap());
+    let model = support::model("panda.urdf");
+    let q0 = support::PANDA_HOME;
+    let start = support::placement(&model, "ee", &q0);
     let end = Isometry3::from_parts(
         Translation3::from(start.translation.vector + nalgebra::Vector3::new(0.0, 0.1, 0.0)),
         start.rotation,
@@ -649,21 +632,12 @@ fn a_target_outside_the_workspace_is_no_nan() {
     let start = tip(&model, &Q0);
     let target = Isometry3::from_parts(Translation3::new(5.0, 0.0, 0.0), start.rotation);
     let reference = move |_t: f64| (target, Vector6::zeros(), Vector6::zeros());
-    let task = HybridTask::new(
-        ConstraintFrame::World(UnitQuaternion::identity()),
-        AxisSelection::all_position(),
-    );
-    let ctrl = AhicController::new(
-        Arc::clone(&model),
-        "tip",
-        task,
-        impedance(),
-        Vector6::zeros(),
+    let ctrl = position_controller(
+        &model,
         reference,
         Vector6::new(1.0, 1.0, 1.0, 0.0, 0.0, 0.0),
-        &[1e-3; 3],
-    )
-    .unwrap();
+        1e-3,
+    );
     let options = SimulationOptions {
         t_end: 5.0,
         sampling: Sampling::ZeroOrderHold { rate_hz: 1000.0 },

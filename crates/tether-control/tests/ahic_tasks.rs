@@ -11,19 +11,18 @@ use tether_control::{
     Sampling, SelfMotionDamping, SimulationLog, SimulationOptions, Sphere, SphereAvoidance,
     SpringDamperSurface, ToolOrientationTask,
 };
-use tether_rbd::{forward_kinematics, frame_placement, Data, Model};
+use tether_rbd::Model;
 
 const Q0: [f64; 3] = [0.8, -1.0, -0.9];
 
+mod support;
+
 fn planar3() -> Arc<Model> {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/planar3.urdf");
-    Arc::new(Model::from_urdf_file(path).unwrap())
+    support::model("planar3.urdf")
 }
 
 fn tip(model: &Model, q: &[f64]) -> Isometry3<f64> {
-    let mut data = Data::new(model);
-    forward_kinematics(model, &mut data, q, None, None).unwrap();
-    frame_placement(model, &data, model.frame_id("tip").unwrap())
+    support::placement(model, "tip", q)
 }
 
 fn impedance() -> Impedance {
@@ -206,12 +205,11 @@ fn the_tool_orientation_task_holds_the_angle_the_tool_rows_leave_free() {
 }
 
 fn elbow_clearance(model: &Model, log: &SimulationLog, sphere: &Sphere) -> f64 {
-    let mut data = Data::new(model);
-    let elbow = model.frame_id("link2").unwrap();
     (0..log.len())
         .map(|k| {
-            forward_kinematics(model, &mut data, &joint(log, k), None, None).unwrap();
-            let p = frame_placement(model, &data, elbow).translation.vector;
+            let p = support::placement(model, "link2", &joint(log, k))
+                .translation
+                .vector;
             (p - sphere.center).norm() - sphere.radius
         })
         .fold(f64::INFINITY, f64::min)

@@ -9,17 +9,10 @@ use tether_control::{
     AhicController, ClosedLoop, CompliantPlant, ControlError, PostureTask, Sampling, SimulationLog,
     SimulationOptions, TaskFile,
 };
-use tether_rbd::{forward_kinematics, frame_placement, Data, Model};
+use tether_rbd::Model;
 
-fn path(name: &str) -> String {
-    format!("{}/../../models/{name}", env!("CARGO_MANIFEST_DIR"))
-}
-
-fn start_pose(model: &Model, frame: &str, q: &[f64]) -> Isometry3<f64> {
-    let mut data = Data::new(model);
-    forward_kinematics(model, &mut data, q, None, None).unwrap();
-    frame_placement(model, &data, model.frame_id(frame).unwrap())
-}
+mod support;
+use support::{model_path as path, placement as start_pose};
 
 /// The value of `name` at the log row closest to t.
 fn at(log: &SimulationLog, name: &str, t: f64) -> f64 {
@@ -56,7 +49,7 @@ fn run(
 
 #[test]
 fn the_planar_wall_task_reaches_each_segments_force_and_target() {
-    let model = Arc::new(Model::from_urdf_file(path("planar3.urdf")).unwrap());
+    let model = support::model("planar3.urdf");
     let file = TaskFile::read(path("tasks/planar3_surface.toml")).unwrap();
     let pi = std::f64::consts::PI;
     let q0 = [pi / 6.0, 2.0 * pi / 3.0, -5.0 * pi / 6.0];
@@ -94,9 +87,9 @@ fn the_planar_wall_task_reaches_each_segments_force_and_target() {
 
 #[test]
 fn the_panda_wipes_the_table_with_the_files_force() {
-    let model = Arc::new(Model::from_urdf_file(path("panda.urdf")).unwrap());
+    let model = support::model("panda.urdf");
     let file = TaskFile::read(path("tasks/panda_wiping.toml")).unwrap();
-    let q0 = [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785];
+    let q0 = support::PANDA_HOME;
     let start = start_pose(&model, "ee", &q0);
     let ctrl = AhicController::from_task_file(
         Arc::clone(&model),
@@ -140,7 +133,7 @@ fn the_panda_wipes_the_table_with_the_files_force() {
 
 #[test]
 fn a_task_file_for_another_robot_is_a_typed_error() {
-    let model = Arc::new(Model::from_urdf_file(path("planar3.urdf")).unwrap());
+    let model = support::model("planar3.urdf");
     let file = TaskFile::read(path("tasks/panda_wiping.toml")).unwrap();
     let start = Isometry3::identity();
     match AhicController::from_task_file(model, &file, &start, Vector6::repeat(1.0), &[1e-6; 3]) {
@@ -153,7 +146,7 @@ fn a_task_file_for_another_robot_is_a_typed_error() {
 fn a_target_beyond_the_reach_is_a_typed_error_at_its_position() {
     // planar3: first joint at the origin, three 1 m links and the tip at the end of link 3;
     // reach bound 3 m. The wall task's second segment moved to x = 3.5 m.
-    let model = Arc::new(Model::from_urdf_file(path("planar3.urdf")).unwrap());
+    let model = support::model("planar3.urdf");
     let text = std::fs::read_to_string(path("tasks/planar3_surface.toml")).unwrap();
     let far = text.replacen(
         "position = [1.0, 0.0, 1.4]",
