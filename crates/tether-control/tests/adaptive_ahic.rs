@@ -49,6 +49,17 @@ fn start_pose(model: &Model) -> nalgebra::Isometry3<f64> {
     support::placement(model, "tip", &Q0)
 }
 
+fn gains_with_friction(model: &Model, gamma: f64) -> AdaptationGains {
+    // Estimated viscous 0.5 and Coulomb 0.3 per joint on a plant without joint friction.
+    let initial = AdaptationGains::parameters_of(model, Some((&[0.5; 3], &[0.3; 3])));
+    AdaptationGains {
+        gamma: vec![gamma; initial.len()],
+        initial_parameters: initial,
+        friction: true,
+        ..gains(model, gamma)
+    }
+}
+
 fn gains(model: &Model, gamma: f64) -> AdaptationGains {
     let initial = AdaptationGains::parameters_of(model, None);
     AdaptationGains {
@@ -90,16 +101,19 @@ fn column_max(log: &SimulationLog, name: &str, from: f64) -> f64 {
         .fold(0.0, |m: f64, (_, x)| m.max(x.abs()))
 }
 
-/// V = ½ sᵀ M(q) s + ½ ãᵀ Γ⁻¹ ã along the log, with the plant's M and parameters.
+/// V = ½ sᵀ M(q) s + ½ ãᵀ Γ⁻¹ ã along the log, with the plant's M and parameters (no joint
+/// friction: zero friction coefficients when `friction`).
 fn lyapunov(
     log: &SimulationLog,
     truth: &Model,
     ctrl_offset: (usize, usize),
     gamma: f64,
+    friction: bool,
 ) -> Vec<f64> {
     let (qr, pa) = ctrl_offset;
     let names = ["joint1", "joint2", "joint3"];
-    let truth_p = AdaptationGains::parameters_of(truth, None);
+    let zero = [0.0; 3];
+    let truth_p = AdaptationGains::parameters_of(truth, friction.then_some((&zero[..], &zero[..])));
     let col = |n: String| log.column(&n).unwrap();
     let q: Vec<Vec<f64>> = names.iter().map(|j| col(format!("q_{j}"))).collect();
     let v: Vec<Vec<f64>> = names.iter().map(|j| col(format!("v_{j}"))).collect();
@@ -179,7 +193,7 @@ fn with_exact_force_measurement_the_lyapunov_function_never_increases_and_the_er
     .unwrap();
     let log = sim.run(&Q0, &[0.0; 3]).map_err(|f| f.error).unwrap();
     // P4.3.17–4.3.20: V̇ = −sᵀ K_D s ≤ 0 along the closed loop.
-    let v = lyapunov(&log, &truth, offsets, GAMMA);
+    let v = lyapunov(&log, &truth, offsets, GAMMA, false);
     let worst = v
         .windows(2)
         .map(|w| w[1] - w[0])
@@ -206,6 +220,45 @@ fn with_exact_force_measurement_the_lyapunov_function_never_increases_and_the_er
         "{s_end:e} {fe:e} {pe:e}"
     );
     assert!(p1 < p0, "{p0} {p1}");
+}
+
+#[test]
+fn adapted_friction_keeps_the_lyapunov_function_non_increasing() {
+    // The friction columns diag(q̇), diag(sign q̇) with wrong initial estimates on a plant
+    // without joint friction: V (with the 6 friction errors) still never rises.
+    let model = planar3();
+    let truth = heavier(&model);
+    let file = task();
+    let ctrl = AhicController::from_task_file(
+        Arc::clone(&model),
+        &file,
+        &start_pose(&model),
+        Vector6::repeat(1.0),
+        &[1e-6; 3],
+    )
+    .unwrap()
+    .adaptive(gains_with_friction(&model, GAMMA))
+    .unwrap();
+    assert_eq!(ctrl.parameter_count(), 36);
+    let offsets = (ctrl.reference_velocity_offset(), ctrl.parameter_offset());
+    let options = SimulationOptions {
+        t_end: 4.0,
+        ..options(&file, Sampling::Continuous)
+    };
+    let mut sim = ClosedLoop::new(plant(&truth, &file), ctrl, options).unwrap();
+    let log = sim.run(&Q0, &[0.0; 3]).map_err(|f| f.error).unwrap();
+    let v = lyapunov(&log, &truth, offsets, GAMMA, true);
+    let worst = v
+        .windows(2)
+        .map(|w| w[1] - w[0])
+        .fold(f64::NEG_INFINITY, f64::max);
+    println!(
+        "with friction: V(0) = {:e}, V(4 s) = {:e}, largest increase {worst:e} ({:e} of V(0))",
+        v[0],
+        v[v.len() - 1],
+        worst / v[0]
+    );
+    assert!(worst <= 1e-9 * v[0], "{worst:e}");
 }
 
 #[test]

@@ -15,6 +15,11 @@ use tether_rbd::Model;
 
 const Q0: [f64; 3] = [0.8, -1.0, -0.9];
 
+use tether_test_support::{allocations, CountingAllocator};
+
+#[global_allocator]
+static GLOBAL: CountingAllocator = CountingAllocator;
+
 mod support;
 
 fn planar3() -> Arc<Model> {
@@ -307,4 +312,64 @@ fn bad_additional_tasks_are_typed_errors() {
         .with_sphere_avoidance(spheres(0.1, "no_such_frame"))
         .is_err());
     assert!(ctrl().with_sphere_avoidance(spheres(0.1, "link2")).is_ok());
+}
+
+#[test]
+fn the_cycle_with_every_additional_task_allocates_nothing() {
+    use tether_control::{Controller, JointLimitAvoidance, Measurement};
+    let model = planar3();
+    let start = tip(&model, &Q0);
+    let offset = Vector3::new(0.3, 0.0, 0.0);
+    let point = support::placement(&model, "link2", &Q0) * nalgebra::Point3::from(offset);
+    let mut ctrl = position_only(&model, circle(start))
+        .with_self_motion_damping(damping())
+        .unwrap()
+        .with_tool_orientation(ToolOrientationTask {
+            orientation: start.rotation,
+            kp: 400.0,
+            kv: 40.0,
+            weight: Vector3::repeat(1.0),
+        })
+        .unwrap()
+        .with_joint_limits(JointLimitAvoidance {
+            lower: vec![-0.5; 3],
+            upper: vec![0.5; 3],
+            kp: 100.0,
+            kv: 20.0,
+            weight: vec![1.0; 3],
+        })
+        .unwrap()
+        .with_sphere_avoidance(SphereAvoidance {
+            points: vec![LinkPoint {
+                frame: "link2".to_string(),
+                offset,
+            }],
+            // The point is 5 cm from the sphere's surface: the pair is active.
+            spheres: vec![Sphere {
+                center: point.coords + Vector3::new(0.0, 0.0, 0.15),
+                radius: 0.1,
+            }],
+            influence: 0.2,
+            kp: 100.0,
+            kv: 20.0,
+            weight: 1.0,
+        })
+        .unwrap();
+    let v = [0.2, -0.1, 0.3];
+    let m = Measurement {
+        q: &Q0,
+        v: &v,
+        lambda: None,
+        wrench: None,
+    };
+    let mut tau = [0.0; 3];
+    ctrl.torque(0.0, &m, &[], &mut tau).unwrap();
+    let clearance = ctrl.last_sphere_clearance().unwrap();
+    assert!((clearance - 0.05).abs() < 1e-12, "{clearance}");
+    let before = allocations();
+    for k in 0..50 {
+        ctrl.torque(0.01 * k as f64, &m, &[], &mut tau).unwrap();
+    }
+    assert_eq!(allocations() - before, 0);
+    assert!(tau.iter().all(|x| x.is_finite()));
 }

@@ -169,55 +169,35 @@ impl ResolvedSpheres {
         b: &mut DVector<f64>,
     ) -> Result<(), ControlError> {
         let nv = model.nv();
-        let world = ReferenceFrame::LocalWorldAligned;
         for (k, &frame) in self.frames.iter().enumerate() {
-            let placement = frame_placement(model, data, frame);
-            let r = placement.rotation * self.task.points[k].offset;
-            let p = placement.translation.vector + r;
+            let offset = self.task.points[k].offset;
+            let p = frame_placement(model, data, frame) * nalgebra::Point3::from(offset);
             let near = self
                 .task
                 .spheres
                 .iter()
-                .any(|s| (p - s.center).norm() - s.radius < self.task.influence);
+                .any(|s| (p.coords - s.center).norm() - s.radius < self.task.influence);
             if !near {
                 continue;
             }
-            frame_jacobian(model, data, q, frame, world, &mut self.jac)?;
-            let acc = frame_classical_acceleration(model, data, q, v, zero, frame, world)?;
-            let mut omega = Vector3::zeros();
-            let mut velocity = Vector3::zeros();
-            for j in 0..nv {
-                let w = Vector3::new(self.jac[(3, j)], self.jac[(4, j)], self.jac[(5, j)]);
-                let lin = Vector3::new(self.jac[(0, j)], self.jac[(1, j)], self.jac[(2, j)])
-                    - r.cross(&w);
-                self.jac[(0, j)] = lin.x;
-                self.jac[(1, j)] = lin.y;
-                self.jac[(2, j)] = lin.z;
-                omega += w * v[j];
-                velocity += lin * v[j];
-            }
-            let alpha = Vector3::new(acc[3], acc[4], acc[5]);
-            let bias_p = Vector3::new(acc[0], acc[1], acc[2])
-                + alpha.cross(&r)
-                + omega.cross(&omega.cross(&r));
+            let point = point_kinematics(model, data, (q, v, zero), frame, &offset, &mut self.jac)?;
             for s in &self.task.spheres {
-                let rel = p - s.center;
-                let rho = rel.norm();
-                let d = rho - s.radius;
-                if d >= self.task.influence || rho == 0.0 {
+                let Some(pair) = distance_terms(&point, s) else {
+                    continue;
+                };
+                if pair.clearance >= self.task.influence {
                     continue;
                 }
-                let n = rel / rho;
-                let d_dot = n.dot(&velocity);
-                let bias = n.dot(&bias_p) + (velocity.norm_squared() - d_dot * d_dot) / rho;
-                let target = self.task.kp * (self.task.influence - d) - self.task.kv * d_dot;
+                let target = self.task.kp * (self.task.influence - pair.clearance)
+                    - self.task.kv * pair.rate;
+                let n = pair.normal;
                 for j in 0..nv {
                     self.row[j] =
                         n.x * self.jac[(0, j)] + n.y * self.jac[(1, j)] + n.z * self.jac[(2, j)];
                 }
                 let w = self.task.weight;
                 for i in 0..nv {
-                    b[i] += w * self.row[i] * (target - bias);
+                    b[i] += w * self.row[i] * (target - pair.bias);
                     for j in 0..nv {
                         a[(i, j)] += w * self.row[i] * self.row[j];
                     }
@@ -225,5 +205,132 @@ impl ResolvedSpheres {
             }
         }
         Ok(())
+    }
+}
+
+/// A link point at `(q, v)`: position, velocity and classical bias acceleration (world); its
+/// linear Jacobian `J_p = J_lin − [r]× J_ang` in the first three rows of `jac`.
+#[derive(Debug, Clone, Copy)]
+struct PointKinematics {
+    position: Vector3<f64>,
+    velocity: Vector3<f64>,
+    bias: Vector3<f64>,
+}
+
+fn point_kinematics(
+    model: &Model,
+    data: &mut Data,
+    (q, v, zero): (&[f64], &[f64], &[f64]),
+    frame: FrameId,
+    offset: &Vector3<f64>,
+    jac: &mut DMatrix<f64>,
+) -> Result<PointKinematics, ControlError> {
+    let world = ReferenceFrame::LocalWorldAligned;
+    let placement = frame_placement(model, data, frame);
+    let r = placement.rotation * offset;
+    frame_jacobian(model, data, q, frame, world, jac)?;
+    let acc = frame_classical_acceleration(model, data, q, v, zero, frame, world)?;
+    let mut omega = Vector3::zeros();
+    let mut velocity = Vector3::zeros();
+    for j in 0..model.nv() {
+        let w = Vector3::new(jac[(3, j)], jac[(4, j)], jac[(5, j)]);
+        let lin = Vector3::new(jac[(0, j)], jac[(1, j)], jac[(2, j)]) - r.cross(&w);
+        jac[(0, j)] = lin.x;
+        jac[(1, j)] = lin.y;
+        jac[(2, j)] = lin.z;
+        omega += w * v[j];
+        velocity += lin * v[j];
+    }
+    let alpha = Vector3::new(acc[3], acc[4], acc[5]);
+    let bias =
+        Vector3::new(acc[0], acc[1], acc[2]) + alpha.cross(&r) + omega.cross(&omega.cross(&r));
+    Ok(PointKinematics {
+        position: placement.translation.vector + r,
+        velocity,
+        bias,
+    })
+}
+
+/// The clearance d of a point from a sphere, ḋ, the normal n and the bias of d̈
+/// (`d̈ = nᵀ J_p q̈ + bias`); `None` at the centre.
+#[derive(Debug, Clone, Copy)]
+struct DistanceTerms {
+    clearance: f64,
+    rate: f64,
+    normal: Vector3<f64>,
+    bias: f64,
+}
+
+fn distance_terms(point: &PointKinematics, sphere: &Sphere) -> Option<DistanceTerms> {
+    let rel = point.position - sphere.center;
+    let rho = rel.norm();
+    if rho == 0.0 {
+        return None;
+    }
+    let n = rel / rho;
+    let rate = n.dot(&point.velocity);
+    Some(DistanceTerms {
+        clearance: rho - sphere.radius,
+        rate,
+        normal: n,
+        bias: n.dot(&point.bias) + (point.velocity.norm_squared() - rate * rate) / rho,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// d̈ = nᵀ J_p q̈ + bias against the second difference of d along q(t) = q + v t + ½ a t².
+    #[test]
+    fn the_distance_acceleration_matches_second_differences() {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/panda.urdf");
+        let model = Model::from_urdf_file(path).unwrap();
+        let mut data = Data::new(&model);
+        let frame = model.frame_id("panda_link5").unwrap();
+        let offset = Vector3::new(0.05, -0.02, 0.1);
+        let sphere = Sphere {
+            center: Vector3::new(0.4, 0.3, 0.5),
+            radius: 0.1,
+        };
+        let q = [0.1, -0.6, 0.2, -2.0, 0.3, 1.4, 0.5];
+        let v = [0.4, -0.3, 0.5, 0.2, -0.6, 0.3, 0.7];
+        let acc = [1.0, -0.5, 0.8, -1.2, 0.4, 0.9, -0.7];
+        let zero = [0.0; 7];
+        let mut jac = DMatrix::zeros(6, 7);
+        let distance = |data: &mut Data, t: f64| {
+            let qt: Vec<f64> = (0..7)
+                .map(|i| q[i] + v[i] * t + 0.5 * acc[i] * t * t)
+                .collect();
+            tether_rbd::forward_kinematics(&model, data, &qt, None, None).unwrap();
+            let p = frame_placement(&model, data, frame) * nalgebra::Point3::from(offset);
+            (p.coords - sphere.center).norm() - sphere.radius
+        };
+        let h = 1e-4;
+        let (dm, d0, dp) = (
+            distance(&mut data, -h),
+            distance(&mut data, 0.0),
+            distance(&mut data, h),
+        );
+        let numeric = (dp - 2.0 * d0 + dm) / (h * h);
+        // point_kinematics reads the placements of the forward kinematics at q.
+        distance(&mut data, 0.0);
+        let point =
+            point_kinematics(&model, &mut data, (&q, &v, &zero), frame, &offset, &mut jac).unwrap();
+        let terms = distance_terms(&point, &sphere).unwrap();
+        let analytic = terms.bias
+            + (0..7)
+                .map(|j| {
+                    let col = Vector3::new(jac[(0, j)], jac[(1, j)], jac[(2, j)]);
+                    terms.normal.dot(&col) * acc[j]
+                })
+                .sum::<f64>();
+        let rate = (dp - dm) / (2.0 * h);
+        assert!((terms.clearance - d0).abs() < 1e-14);
+        assert!((terms.rate - rate).abs() < 1e-7, "{} {rate}", terms.rate);
+        assert!(
+            (analytic - numeric).abs() < 1e-5 * (1.0 + numeric.abs()),
+            "{analytic} {numeric}"
+        );
     }
 }
