@@ -14,6 +14,12 @@
 //! The surface can push, never pull (the max), so contact loss is natural here and not an
 //! error. q̈ from ABA. Allocation: none per evaluation after [`CompliantPlant::new`].
 //!
+//! A second contact point ([`CompliantPlant::with_second_contact`]: another frame touching
+//! another spring–damper surface, as a link touching the environment beside the tool, Patel &
+//! Shadpey 2005, eq. (4.3.16)) adds `J_2ᵀ F_2`; its force (world axes, on the robot) is
+//! reported as the plant's three multiplier rows `f2x, f2y, f2z`, the first contact's as the
+//! wrench.
+//!
 //! # Errors
 //! [`ControlError::InvalidOption`] for negative or non-finite stiffness or damping; model
 //! errors for an unknown frame or wrong lengths.
@@ -51,7 +57,64 @@ pub struct CompliantPlant {
     limits: TorqueLimits,
     jacobian: DMatrix<f64>,
     tau_total: DVector<f64>,
-    no_rows: Vec<String>,
+    rows: Vec<String>,
+    second: Option<SecondContact>,
+}
+
+/// The second contact point of [`CompliantPlant::with_second_contact`].
+#[derive(Debug)]
+struct SecondContact {
+    frame: FrameId,
+    surface: SpringDamperSurface,
+    jacobian: DMatrix<f64>,
+}
+
+fn check_surface(surface: &SpringDamperSurface) -> Result<(), ControlError> {
+    for (name, value) in [
+        ("stiffness", surface.stiffness),
+        ("damping", surface.damping),
+    ] {
+        if !(value.is_finite() && value >= 0.0) {
+            return Err(ControlError::InvalidOption {
+                name,
+                value,
+                reason: "must be finite and >= 0",
+            });
+        }
+    }
+    Ok(())
+}
+
+/// The force of `surface` on the origin of `frame` at `(q, v)` (the forward kinematics in
+/// `data` at q, v) and the penetration; the frame's Jacobian into `jacobian`.
+fn surface_force(
+    model: &Model,
+    data: &mut Data,
+    (q, v): (&[f64], &[f64]),
+    frame: FrameId,
+    s: &SpringDamperSurface,
+    jacobian: &mut DMatrix<f64>,
+) -> Result<(Vector3<f64>, f64), ControlError> {
+    let p = frame_placement(model, data, frame).translation.vector;
+    frame_jacobian(
+        model,
+        data,
+        q,
+        frame,
+        ReferenceFrame::LocalWorldAligned,
+        jacobian,
+    )?;
+    let mut pdot = Vector3::zeros();
+    for i in 0..3 {
+        pdot[i] = (0..v.len()).map(|j| jacobian[(i, j)] * v[j]).sum();
+    }
+    let n = s.world_from_surface.rotation * Vector3::z();
+    let depth = -n.dot(&(p - s.world_from_surface.translation.vector));
+    if depth <= 0.0 {
+        return Ok((Vector3::zeros(), depth));
+    }
+    let fn_ = (s.stiffness * depth - s.damping * n.dot(&pdot)).max(0.0);
+    Ok((n * fn_, depth))
 }
 
 impl CompliantPlant {
@@ -65,18 +128,7 @@ impl CompliantPlant {
         surface: SpringDamperSurface,
     ) -> Result<Self, ControlError> {
         let model = model.into();
-        for (name, value) in [
-            ("stiffness", surface.stiffness),
-            ("damping", surface.damping),
-        ] {
-            if !(value.is_finite() && value >= 0.0) {
-                return Err(ControlError::InvalidOption {
-                    name,
-                    value,
-                    reason: "must be finite and >= 0",
-                });
-            }
-        }
+        check_surface(&surface)?;
         let frame = model.frame_id(frame)?;
         let nv = model.nv();
         let limits = TorqueLimits::of(&model)?;
@@ -87,9 +139,54 @@ impl CompliantPlant {
             limits,
             jacobian: DMatrix::zeros(6, nv),
             tau_total: DVector::zeros(nv),
-            no_rows: Vec::new(),
+            rows: Vec::new(),
+            second: None,
             model,
         })
+    }
+
+    /// The same plant with a second frame touching a second surface (module documentation).
+    ///
+    /// # Errors
+    /// As [`Self::new`].
+    pub fn with_second_contact(
+        mut self,
+        frame: &str,
+        surface: SpringDamperSurface,
+    ) -> Result<Self, ControlError> {
+        check_surface(&surface)?;
+        self.second = Some(SecondContact {
+            frame: self.model.frame_id(frame)?,
+            surface,
+            jacobian: DMatrix::zeros(6, self.model.nv()),
+        });
+        self.rows = ["f2x", "f2y", "f2z"].map(String::from).to_vec();
+        Ok(self)
+    }
+
+    /// Both contact forces at `(q, v)` into `out.wrench` and `out.lambda`.
+    fn both_forces(
+        &mut self,
+        q: &[f64],
+        v: &[f64],
+        out: &mut PlantOutput,
+    ) -> Result<(Vector3<f64>, Vector3<f64>), ControlError> {
+        let (force, _) = self.contact_force(q, v)?;
+        out.wrench = Vector6::new(force.x, force.y, force.z, 0.0, 0.0, 0.0);
+        let mut second = Vector3::zeros();
+        if let Some(c) = &mut self.second {
+            second = surface_force(
+                &self.model,
+                &mut self.data,
+                (q, v),
+                c.frame,
+                &c.surface,
+                &mut c.jacobian,
+            )?
+            .0;
+            out.lambda.as_mut_slice().copy_from_slice(second.as_slice());
+        }
+        Ok((force, second))
     }
 
     /// The contact force F (world axes) at `(q, v)`, and the penetration δ.
@@ -102,29 +199,14 @@ impl CompliantPlant {
         v: &[f64],
     ) -> Result<(Vector3<f64>, f64), ControlError> {
         forward_kinematics(&self.model, &mut self.data, q, Some(v), None)?;
-        let p = frame_placement(&self.model, &self.data, self.frame)
-            .translation
-            .vector;
-        frame_jacobian(
+        surface_force(
             &self.model,
             &mut self.data,
-            q,
+            (q, v),
             self.frame,
-            ReferenceFrame::LocalWorldAligned,
+            &self.surface,
             &mut self.jacobian,
-        )?;
-        let mut pdot = Vector3::zeros();
-        for i in 0..3 {
-            pdot[i] = (0..v.len()).map(|j| self.jacobian[(i, j)] * v[j]).sum();
-        }
-        let s = &self.surface;
-        let n = s.world_from_surface.rotation * Vector3::z();
-        let depth = -n.dot(&(p - s.world_from_surface.translation.vector));
-        if depth <= 0.0 {
-            return Ok((Vector3::zeros(), depth));
-        }
-        let fn_ = (s.stiffness * depth - s.damping * n.dot(&pdot)).max(0.0);
-        Ok((n * fn_, depth))
+        )
     }
 }
 
@@ -133,10 +215,10 @@ impl Plant for CompliantPlant {
         self.model.nv()
     }
     fn multipliers(&self) -> usize {
-        0
+        self.rows.len()
     }
     fn multiplier_names(&self) -> &[String] {
-        &self.no_rows
+        &self.rows
     }
     fn joint_names(&self) -> Vec<String> {
         self.model
@@ -162,8 +244,7 @@ impl Plant for CompliantPlant {
             0,
             feedthrough.map_or(0, <[f64]>::len),
         )?;
-        let (force, _) = self.contact_force(q, v)?;
-        out.wrench = Vector6::new(force.x, force.y, force.z, 0.0, 0.0, 0.0);
+        let (force, second) = self.both_forces(q, v, out)?;
         out.tau.copy_from_slice(tau0);
         self.limits.saturate(out.tau.as_mut_slice());
         // The Jacobian is the one contact_force just evaluated at q.
@@ -171,6 +252,11 @@ impl Plant for CompliantPlant {
             let mut s = out.tau[j];
             for i in 0..3 {
                 s += self.jacobian[(i, j)] * force[i];
+            }
+            if let Some(c) = &self.second {
+                for i in 0..3 {
+                    s += c.jacobian[(i, j)] * second[i];
+                }
             }
             self.tau_total[j] = s;
         }
@@ -186,8 +272,7 @@ impl Plant for CompliantPlant {
         v: &[f64],
         out: &mut PlantOutput,
     ) -> Result<bool, ControlError> {
-        let (force, _) = self.contact_force(q, v)?;
-        out.wrench = Vector6::new(force.x, force.y, force.z, 0.0, 0.0, 0.0);
+        self.both_forces(q, v, out)?;
         Ok(true)
     }
 }

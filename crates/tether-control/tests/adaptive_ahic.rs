@@ -8,7 +8,7 @@ use nalgebra::{DVector, Vector6};
 use tether_control::{
     AdaptationGains, AdaptiveAhicController, AhicController, CartesianQuintic, ClosedLoop,
     CompliantPlant, ControlError, Controller, ForceNoise, Measurement, Sampling, Sensed,
-    SensorModel, SimulationLog, SimulationOptions, TaskFile,
+    SensorModel, SimulationLog, SimulationOptions, SpringDamperSurface, TaskFile,
 };
 use tether_rbd::{crba, BodyId, Data, Inertia, Model};
 use tether_test_support::{allocations, CountingAllocator};
@@ -262,6 +262,69 @@ fn adapted_friction_keeps_the_lyapunov_function_non_increasing() {
 }
 
 #[test]
+fn a_second_contact_point_is_cancelled_by_its_own_jacobian_term() {
+    // The elbow (origin of link 2, at (0.866, 0.5) at the start) rests on a second compliant
+    // surface z = 0.5 (normal +z, 2e3 N/m) while the tip does the first 4 s of the wall task.
+    // With the term J_c1ᵀ F_z of P4.3.16 the second force cancels and V̇ = −sᵀ K_D s holds
+    // (checked as the balance V(t) − V(0) + ∫ sᵀ K_D s = 0); without it the force does work
+    // on s that the balance shows.
+    let model = planar3();
+    let truth = heavier(&model);
+    let file = task();
+    let floor = SpringDamperSurface {
+        world_from_surface: nalgebra::Isometry3::translation(0.0, 0.0, 0.5),
+        stiffness: 2e3,
+        damping: 0.0,
+    };
+    let run = |second: bool| {
+        let mut ctrl = adaptive(&model, &file, GAMMA);
+        if second {
+            ctrl = ctrl.with_second_contact("link2").unwrap();
+        }
+        let offsets = (ctrl.reference_velocity_offset(), ctrl.parameter_offset());
+        let plant = plant(&truth, &file)
+            .with_second_contact("link2", floor.clone())
+            .unwrap();
+        let options = SimulationOptions {
+            t_end: 4.0,
+            log_rate_hz: 2000.0,
+            ..options(&file, Sampling::Continuous)
+        };
+        let mut sim = ClosedLoop::new(plant, ctrl, options).unwrap();
+        let log = sim.run(&Q0, &[0.0; 3]).map_err(|f| f.error).unwrap();
+        let v = lyapunov(&log, &truth, offsets, GAMMA, false);
+        // V(t) − V(0) + ∫ sᵀ K_D s dt (trapezoid rule over the log): zero when V̇ = −sᵀ K_D s.
+        let dissipation: Vec<f64> = (0..log.len())
+            .map(|k| {
+                ["adaptive_s0", "adaptive_s1", "adaptive_s2"]
+                    .iter()
+                    .map(|n| 30.0 * log.row(k)[log.column_index(n).unwrap()].powi(2))
+                    .sum::<f64>()
+            })
+            .collect();
+        let mut integral = 0.0;
+        let mut balance: f64 = 0.0;
+        for k in 1..log.len() {
+            integral += 0.5 * (dissipation[k] + dissipation[k - 1]) * (log.t[k] - log.t[k - 1]);
+            balance = balance.max((v[k] - v[0] + integral).abs());
+        }
+        let f2 = ["lambda_f2x", "lambda_f2y", "lambda_f2z"]
+            .iter()
+            .map(|n| column_max(&log, n, 0.0))
+            .fold(0.0, f64::max);
+        (balance / v[0], f2)
+    };
+    let (with, f2_with) = run(true);
+    let (without, f2_without) = run(false);
+    println!("second contact: max |V(t) − V(0) + ∫ sᵀK_D s| = {with:e} V(0) with J_c1ᵀ F_z (max force {f2_with:.2} N), {without:e} V(0) without ({f2_without:.2} N)");
+    assert!(f2_with > 1.0 && f2_without > 1.0, "{f2_with} {f2_without}");
+    // (measured 1.3e−6 V(0), the trapezoid rule's error at 2 kHz, against 0.15 V(0): the work
+    // of the uncancelled second force)
+    assert!(with < 1e-5, "{with:e}");
+    assert!(without > 1e-2, "{without:e}");
+}
+
+#[test]
 fn the_non_adaptive_ahic_on_the_same_model_keeps_an_error_the_adaptive_law_removes() {
     // The same task and plant under the AHIC of the nominal model: the inverse dynamics does
     // not cancel the heavier links, so the errors settle at offsets instead of zero.
@@ -439,4 +502,24 @@ fn bad_adaptation_gains_are_typed_errors() {
         c.torque(0.0, &m, &x, &mut tau),
         Err(ControlError::NonFinite { .. })
     ));
+    // A second contact needs its force among the multipliers; an unknown frame is an error.
+    x[0] = 0.0;
+    let mut c = c.with_second_contact("link2").unwrap();
+    assert!(matches!(
+        c.torque(0.0, &m, &x, &mut tau),
+        Err(ControlError::MissingMeasurement { .. })
+    ));
+    let short = Measurement {
+        lambda: Some(&[1.0]),
+        ..m
+    };
+    assert!(matches!(
+        c.torque(0.0, &short, &x, &mut tau),
+        Err(ControlError::DimensionMismatch { .. })
+    ));
+    assert!(base()
+        .adaptive(gains(&model, GAMMA))
+        .unwrap()
+        .with_second_contact("no_such_frame")
+        .is_err());
 }

@@ -42,13 +42,17 @@
 //! [`AhicController::with_friction`] is added to τ. Parameters in the order of the regressor (per
 //! body `Inertia::to_parameters`), then viscous and Coulomb coefficients per joint.
 //!
-//! Not implemented: the second contact point of P4.3.16 (`J_c1ᵀ F_z`); the estimated model
-//! must have zero armature (it would enter as a known term).
+//! A second contact point ([`AdaptiveAhicController::with_second_contact`]: a frame of the
+//! model whose contact force F_z, exerted on the environment, is measured) adds `J_c1ᵀ F_z`
+//! (P4.3.16, J_c1 the frame's linear Jacobian), which cancels that force in the closed loop as
+//! `J_eᵀ F` does the tool's. Its force is read from the measured multipliers λ, the force on
+//! the robot in world axes (`F_z = −λ`, three rows; [`crate::CompliantPlant::with_second_contact`]
+//! reports it so). The estimated model must have zero armature (it would enter as a known term).
 //!
 //! Allocation: none per evaluation.
 
-use nalgebra::{DVector, Vector6};
-use tether_rbd::{slotine_li_regressor, BodyId, Model};
+use nalgebra::{DMatrix, DVector, Vector6};
+use tether_rbd::{slotine_li_regressor, BodyId, FrameId, Model};
 
 use super::tasks::positive;
 use super::{AhicController, CartesianReference, ToolState};
@@ -102,6 +106,7 @@ pub struct AdaptiveAhicController<R> {
     s: Vec<f64>,
     ydot: DVector<f64>,
     qdd_r: Vec<f64>,
+    second: Option<(FrameId, DMatrix<f64>)>,
 }
 
 const ACT: usize = 12;
@@ -147,9 +152,26 @@ impl<R: CartesianReference> AdaptiveAhicController<R> {
             s: vec![0.0; nv],
             ydot: DVector::zeros(p),
             qdd_r: vec![0.0; nv],
+            second: None,
             ahic,
             gains,
         })
+    }
+
+    /// The same controller with the second contact point at the model frame `frame`
+    /// (module documentation).
+    ///
+    /// # Errors
+    /// A model error for an unknown frame.
+    pub fn with_second_contact(mut self, frame: &str) -> Result<Self, ControlError> {
+        let model = self.ahic.model();
+        let id = model.frame_id(frame)?;
+        let nv = model.nv();
+        self.second = Some((id, DMatrix::zeros(6, nv)));
+        let len = self.key.len() + 3;
+        self.key = vec![f64::NAN; len];
+        self.cache_key = vec![f64::NAN; len];
+        Ok(self)
     }
 
     /// Number of adapted parameters p.
@@ -182,15 +204,32 @@ impl<R: CartesianReference> AdaptiveAhicController<R> {
         &self.s
     }
 
-    /// `[t, q, v, w, x]`: the inputs of one evaluation (w zero when not measured).
-    fn write_key(key: &mut [f64], t: f64, m: &Measurement<'_>, x: &[f64]) {
+    /// `[t, q, v, w, x, λ]`: the inputs of one evaluation (w zero when not measured; λ's
+    /// three rows with a second contact). Needs a measured λ of 3 rows with a second contact.
+    fn write_key(
+        key: &mut [f64],
+        t: f64,
+        m: &Measurement<'_>,
+        x: &[f64],
+        second: bool,
+    ) -> Result<(), ControlError> {
         let nv = m.q.len();
         key[0] = t;
         key[1..1 + nv].copy_from_slice(m.q);
         key[1 + nv..1 + 2 * nv].copy_from_slice(m.v);
         let w = m.wrench.copied().unwrap_or_else(Vector6::zeros);
         key[1 + 2 * nv..7 + 2 * nv].copy_from_slice(w.as_slice());
-        key[7 + 2 * nv..].copy_from_slice(x);
+        let end = 7 + 2 * nv + x.len();
+        key[7 + 2 * nv..end].copy_from_slice(x);
+        if second {
+            let lambda = m.lambda.ok_or(ControlError::MissingMeasurement {
+                what: "second contact force (multipliers)",
+            })?;
+            check_len("second contact force (multipliers)", 3, lambda.len())?;
+            check_finite("second contact force", lambda)?;
+            key[end..].copy_from_slice(lambda);
+        }
+        Ok(())
     }
 
     /// Torque and state rate at (t, m, x), into `self.tau` and `self.rate`.
@@ -199,14 +238,27 @@ impl<R: CartesianReference> AdaptiveAhicController<R> {
         check_len("adaptive AHIC state", ACT + nv + self.parameters, x.len())?;
         check_finite("adaptive AHIC state", x)?;
         let mut key = std::mem::take(&mut self.key);
-        Self::write_key(&mut key, t, m, x);
+        let written = Self::write_key(&mut key, t, m, x, self.second.is_some());
         let hit = self.cached && key == self.cache_key;
         self.key = key;
+        written?;
         if hit {
             return Ok(());
         }
         self.cached = false;
         let st: ToolState = self.ahic.tool_state(t, m)?;
+        if let Some((frame, jac)) = &mut self.second {
+            // J_c1 at the forward kinematics of tool_state.
+            let (model, data) = self.ahic.data_mut();
+            tether_rbd::frame_jacobian(
+                model,
+                data,
+                m.q,
+                *frame,
+                tether_rbd::ReferenceFrame::LocalWorldAligned,
+                jac,
+            )?;
+        }
         let seg = self.ahic.segments()[st.segment];
         let force_axis = seg.selection.force_flags();
         let imp = seg.impedance;
@@ -294,6 +346,12 @@ impl<R: CartesianReference> AdaptiveAhicController<R> {
             let mut interaction = 0.0;
             for k in 0..6 {
                 interaction += jac[(k, j)] * st.force[k];
+            }
+            if let (Some((_, jc)), Some(lambda)) = (&self.second, m.lambda) {
+                // F_z = −λ: the force exerted on the environment.
+                for k in 0..3 {
+                    interaction -= jc[(k, j)] * lambda[k];
+                }
             }
             self.tau[j] += -self.gains.kd[j] * self.s[j] + interaction;
         }
