@@ -3,6 +3,7 @@
 //! Usage:
 //! - `cargo xtask reproduce tahboub1991 [--quick] [--no-coriolis] [--out DIR] [--runs N]`
 //! - `cargo xtask reproduce hassan [--out DIR] [--sampled HZ]`
+//! - `cargo xtask reproduce shadpey2005 [--out DIR]`
 //! - `cargo xtask bench rbd [--json]`, `cargo xtask bench dae [--json]`
 
 mod bench_dae;
@@ -13,7 +14,7 @@ use std::process::ExitCode;
 
 fn usage() -> ExitCode {
     eprintln!(
-        "usage: cargo xtask reproduce (tahboub1991|hassan) [options]\n       cargo xtask bench (rbd|dae) [--json]\n(see docs/reproductions/ for the options)"
+        "usage: cargo xtask reproduce (tahboub1991|hassan|shadpey2005) [options]\n       cargo xtask bench (rbd|dae) [--json]\n(see docs/reproductions/ for the options)"
     );
     ExitCode::from(2)
 }
@@ -31,6 +32,7 @@ fn main() -> ExitCode {
         ["bench", "dae"] => bench_dae::run(json),
         ["reproduce", "tahboub1991", ..] => xtask::reproduce_tahboub1991::run(&args),
         ["reproduce", "hassan", ..] => xtask::reproduce_hassan::run(&args),
+        ["reproduce", "shadpey2005", ..] => xtask::reproduce_shadpey2005::run(&args),
         _ => return usage(),
     };
     match result {
