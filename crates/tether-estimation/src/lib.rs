@@ -10,6 +10,7 @@
 mod base;
 mod error;
 mod excitation;
+mod excitation_design;
 pub mod least_squares;
 pub mod measurement;
 mod parameters;
@@ -17,6 +18,9 @@ mod parameters;
 pub use base::{BaseOptions, BaseParameters};
 pub use error::EstimationError;
 pub use excitation::FourierTrajectory;
+pub use excitation_design::{
+    excitation_condition, optimise_excitation, ExcitationOptions, ExcitationResult,
+};
 pub use least_squares::{Estimate, RegressionData};
 pub use measurement::{Measured, MeasurementModel};
 pub use parameters::{FrictionTerms, StandardParameters, INERTIAL_NAMES};

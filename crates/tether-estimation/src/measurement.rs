@@ -164,7 +164,7 @@ impl MeasurementModel {
 }
 
 /// N(0, 1) by Box–Muller.
-fn gaussian(rng: &mut SplitMix64) -> f64 {
+pub(crate) fn gaussian(rng: &mut SplitMix64) -> f64 {
     let u1 = 1.0 - rng.uniform();
     let u2 = rng.uniform();
     (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()

@@ -64,7 +64,16 @@ fn base_counts_of_the_bundled_models() {
         "delta.urdf",
         "humanoid.urdf",
     ] {
-        let m = model(name);
+        // The humanoid stands on a free-flyer root, as its URDF says.
+        let m = if name == "humanoid.urdf" {
+            Model::from_urdf_file_with_free_flyer(format!(
+                "{}/../../models/{name}",
+                env!("CARGO_MANIFEST_DIR")
+            ))
+            .unwrap()
+        } else {
+            model(name)
+        };
         let b = base(&m, FrictionTerms::default());
         let f = base(&m, FRICTION);
         println!(
