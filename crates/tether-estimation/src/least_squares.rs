@@ -64,6 +64,66 @@ impl RegressionData {
         }
     }
 
+    /// Number of parameters (columns).
+    pub fn columns(&self) -> usize {
+        self.names.len()
+    }
+
+    /// Number of joints (rows per sample).
+    pub fn joints(&self) -> usize {
+        self.nv
+    }
+
+    /// `(ΦᵀWᵀWΦ, ΦᵀWᵀW y, yᵀWᵀW y)` for row weights per joint.
+    ///
+    /// # Errors
+    /// [`EstimationError::TooFewSamples`] without data.
+    pub(crate) fn normal_equations(
+        &self,
+        weights: &[f64],
+    ) -> Result<(DMatrix<f64>, DVector<f64>, f64), EstimationError> {
+        let p = self.names.len();
+        if self.y.is_empty() {
+            return Err(EstimationError::TooFewSamples {
+                rows: 0,
+                columns: p,
+            });
+        }
+        let mut a = DMatrix::zeros(p, p);
+        let mut b = DVector::zeros(p);
+        let mut c = 0.0;
+        for (i, &y) in self.y.iter().enumerate() {
+            let w2 = weights[i % self.nv].powi(2);
+            let row = &self.rows[i * p..(i + 1) * p];
+            for r in 0..p {
+                b[r] += w2 * row[r] * y;
+                for s in 0..=r {
+                    a[(r, s)] += w2 * row[r] * row[s];
+                }
+            }
+            c += w2 * y * y;
+        }
+        for r in 0..p {
+            for s in 0..r {
+                a[(s, r)] = a[(r, s)];
+            }
+        }
+        Ok((a, b, c))
+    }
+
+    /// RMS per joint of `Φ β − y` over the data (e.g. a validation set).
+    ///
+    /// # Errors
+    /// `DimensionMismatch`.
+    pub fn prediction_rms(&self, beta: &DVector<f64>) -> Result<Vec<f64>, EstimationError> {
+        let p = self.names.len();
+        check_len("parameters", p, beta.len())?;
+        let residual: Vec<f64> = (0..self.y.len())
+            .map(|i| (0..p).map(|j| self.rows[i * p + j] * beta[j]).sum::<f64>() - self.y[i])
+            .collect();
+        Ok(self.joint_rms(&residual))
+    }
+
     /// Number of samples pushed.
     pub fn samples(&self) -> usize {
         self.samples

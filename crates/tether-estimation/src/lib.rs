@@ -8,6 +8,7 @@
 //! [`tether_control::SplitMix64`]).
 
 mod base;
+mod consistent;
 mod error;
 mod excitation;
 mod excitation_design;
@@ -16,6 +17,7 @@ pub mod measurement;
 mod parameters;
 
 pub use base::{BaseOptions, BaseParameters};
+pub use consistent::{consistency_margin, pseudo_inertia, ConsistentEstimate, ConsistentOptions};
 pub use error::EstimationError;
 pub use excitation::FourierTrajectory;
 pub use excitation_design::{

@@ -78,6 +78,11 @@ impl StandardParameters {
         self.names.is_empty()
     }
 
+    /// Number of bodies (10 parameters each, first).
+    pub fn nbodies(&self) -> usize {
+        self.nbodies
+    }
+
     /// The friction terms.
     pub fn friction(&self) -> FrictionTerms {
         self.friction
