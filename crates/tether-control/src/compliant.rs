@@ -20,6 +20,10 @@
 //! reported as the plant's three multiplier rows `f2x, f2y, f2z`, the first contact's as the
 //! wrench.
 //!
+//! Joint friction ([`CompliantPlant::with_joint_friction`]): `τ_f = f_v q̇ + f_c sign(q̇)` per
+//! degree of freedom opposes the applied torque, `M q̈ + h = τ − τ_f + J_pᵀ F`. The Coulomb
+//! term is discontinuous at q̇ = 0: integrate such a plant with a sampled controller.
+//!
 //! # Errors
 //! [`ControlError::InvalidOption`] for negative or non-finite stiffness or damping; model
 //! errors for an unknown frame or wrong lengths.
@@ -59,6 +63,8 @@ pub struct CompliantPlant {
     tau_total: DVector<f64>,
     rows: Vec<String>,
     second: Option<SecondContact>,
+    viscous: Vec<f64>,
+    coulomb: Vec<f64>,
 }
 
 /// The second contact point of [`CompliantPlant::with_second_contact`].
@@ -141,6 +147,8 @@ impl CompliantPlant {
             tau_total: DVector::zeros(nv),
             rows: Vec::new(),
             second: None,
+            viscous: vec![0.0; nv],
+            coulomb: vec![0.0; nv],
             model,
         })
     }
@@ -161,6 +169,33 @@ impl CompliantPlant {
             jacobian: DMatrix::zeros(6, self.model.nv()),
         });
         self.rows = ["f2x", "f2y", "f2z"].map(String::from).to_vec();
+        Ok(self)
+    }
+
+    /// The same plant with viscous and Coulomb joint friction (nv coefficients each, ≥ 0;
+    /// module documentation).
+    ///
+    /// # Errors
+    /// `DimensionMismatch`; [`ControlError::InvalidOption`] for negative or non-finite values.
+    pub fn with_joint_friction(
+        mut self,
+        viscous: &[f64],
+        coulomb: &[f64],
+    ) -> Result<Self, ControlError> {
+        let nv = self.model.nv();
+        check_len("viscous friction", nv, viscous.len())?;
+        check_len("Coulomb friction", nv, coulomb.len())?;
+        for &value in viscous.iter().chain(coulomb) {
+            if !(value.is_finite() && value >= 0.0) {
+                return Err(ControlError::InvalidOption {
+                    name: "joint friction",
+                    value,
+                    reason: "must be finite and >= 0",
+                });
+            }
+        }
+        self.viscous.copy_from_slice(viscous);
+        self.coulomb.copy_from_slice(coulomb);
         Ok(self)
     }
 
@@ -249,7 +284,14 @@ impl Plant for CompliantPlant {
         self.limits.saturate(out.tau.as_mut_slice());
         // The Jacobian is the one contact_force just evaluated at q.
         for j in 0..n {
-            let mut s = out.tau[j];
+            let sign = if v[j] > 0.0 {
+                1.0
+            } else if v[j] < 0.0 {
+                -1.0
+            } else {
+                0.0
+            };
+            let mut s = out.tau[j] - self.viscous[j] * v[j] - self.coulomb[j] * sign;
             for i in 0..3 {
                 s += self.jacobian[(i, j)] * force[i];
             }
