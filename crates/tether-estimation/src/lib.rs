@@ -7,6 +7,7 @@
 //! Layering: above `tether-rbd` (regressors) and `tether-control` (closed-loop data,
 //! [`tether_control::SplitMix64`]).
 
+pub mod anfis;
 mod base;
 mod consistent;
 mod error;
@@ -16,6 +17,7 @@ pub mod least_squares;
 pub mod measurement;
 mod parameters;
 
+pub use anfis::{Anfis, AnfisOptions, AnfisTraining, Membership};
 pub use base::{BaseOptions, BaseParameters};
 pub use consistent::{consistency_margin, pseudo_inertia, ConsistentEstimate, ConsistentOptions};
 pub use error::EstimationError;
