@@ -7,7 +7,7 @@
 //! fixed child inertia) → `b3` revolute (frame `tool`); a branch `b4` revolute from `b1` → `b5`
 //! revolute (optionally a mimic of `b3`, frame `finger`).
 
-use nalgebra::{DMatrix, DVector, UnitQuaternion, Vector6};
+use nalgebra::{DMatrix, DVector, Vector6};
 use proptest::prelude::*;
 use tether_rbd::{
     aba, crba, forward_kinematics, frame_classical_acceleration, frame_jacobian,
@@ -20,22 +20,14 @@ const NPARAM: usize = 100;
 
 #[path = "support/random_tree.rs"]
 mod random_tree;
-use random_tree::Params;
 
 fn random_model(p: &[f64], free_flyer: bool, mimic: bool) -> Model {
     random_tree::random_tree(p, free_flyer, mimic, true)
 }
 
 /// A random state `(q, v, a)` of `model` from the parameters (quaternions normalised).
-fn random_state(model: &Model, p: &[f64], free_flyer: bool) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
-    let mut ps = Params { p, k: 37 };
-    let mut q: Vec<f64> = (0..model.nq()).map(|_| 2.0 * ps.next()).collect();
-    if free_flyer {
-        let quat = UnitQuaternion::from_scaled_axis(ps.vec3(2.0));
-        q[3..7].copy_from_slice(&[quat.i, quat.j, quat.k, quat.w]);
-    }
-    let v = (0..model.nv()).map(|_| 2.0 * ps.next()).collect();
-    let a = (0..model.nv()).map(|_| 3.0 * ps.next()).collect();
+fn random_state(model: &Model, p: &[f64]) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+    let (q, [v, a]) = random_tree::random_state(model, p, 37, [2.0, 3.0]);
     (q, v, a)
 }
 
@@ -87,7 +79,7 @@ proptest! {
     #[test]
     fn mass_matrix_is_symmetric_positive_definite((p, ff, mimic) in case()) {
         let model = random_model(&p, ff, mimic);
-        let (q, _, _) = random_state(&model, &p, ff);
+        let (q, _, _) = random_state(&model, &p);
         let mut data = Data::new(&model);
         let m = crba(&model, &mut data, &q).unwrap().clone();
         prop_assert!((&m - m.transpose()).norm() <= 1e-14 * m.norm());
@@ -98,7 +90,7 @@ proptest! {
     #[test]
     fn aba_inverts_rnea((p, ff, mimic) in case()) {
         let model = random_model(&p, ff, mimic);
-        let (q, v, a) = random_state(&model, &p, ff);
+        let (q, v, a) = random_state(&model, &p);
         let mut data = Data::new(&model);
         let tau = DVector::from_column_slice(&a) * 4.0;
         let qdd = aba(&model, &mut data, &q, &v, tau.as_slice()).unwrap().clone();
@@ -109,7 +101,7 @@ proptest! {
     #[test]
     fn rnea_at_rest_is_gravity((p, ff, mimic) in case()) {
         let model = random_model(&p, ff, mimic);
-        let (q, _, _) = random_state(&model, &p, ff);
+        let (q, _, _) = random_state(&model, &p);
         let mut data = Data::new(&model);
         let zero = vec![0.0; model.nv()];
         let r = rnea(&model, &mut data, &q, &zero, &zero).unwrap().clone();
@@ -121,7 +113,7 @@ proptest! {
     #[test]
     fn rnea_is_mass_matrix_times_a_plus_h((p, ff, mimic) in case()) {
         let model = random_model(&p, ff, mimic);
-        let (q, v, a) = random_state(&model, &p, ff);
+        let (q, v, a) = random_state(&model, &p);
         let mut data = Data::new(&model);
         let tau = rnea(&model, &mut data, &q, &v, &a).unwrap().clone();
         let m = crba(&model, &mut data, &q).unwrap().clone();
@@ -133,7 +125,7 @@ proptest! {
     #[test]
     fn crba_columns_are_rnea_differences((p, ff, mimic) in case()) {
         let model = random_model(&p, ff, mimic);
-        let (q, _, _) = random_state(&model, &p, ff);
+        let (q, _, _) = random_state(&model, &p);
         let mut data = Data::new(&model);
         let nv = model.nv();
         let zero = vec![0.0; nv];
@@ -151,7 +143,7 @@ proptest! {
     #[test]
     fn frame_jacobian_matches_finite_differences((p, ff, mimic) in case()) {
         let model = random_model(&p, ff, mimic);
-        let (q, _, _) = random_state(&model, &p, ff);
+        let (q, _, _) = random_state(&model, &p);
         let mut data = Data::new(&model);
         let nv = model.nv();
         let h = 1e-7;
@@ -192,7 +184,7 @@ proptest! {
     #[test]
     fn classical_acceleration_is_derivative_of_jacobian_times_velocity((p, ff, mimic) in case()) {
         let model = random_model(&p, ff, mimic);
-        let (q, v, a) = random_state(&model, &p, ff);
+        let (q, v, a) = random_state(&model, &p);
         let mut data = Data::new(&model);
         let nv = model.nv();
         let h = 1e-6;
@@ -228,7 +220,7 @@ proptest! {
     #[test]
     fn jacobian_time_variation_is_derivative_of_jacobian((p, ff, mimic) in case()) {
         let model = random_model(&p, ff, mimic);
-        let (q, v, _) = random_state(&model, &p, ff);
+        let (q, v, _) = random_state(&model, &p);
         let mut data = Data::new(&model);
         let nv = model.nv();
         let h = 1e-6;
@@ -251,7 +243,7 @@ proptest! {
     #[test]
     fn twenty_calls_on_one_data_agree((p, ff, mimic) in case()) {
         let model = random_model(&p, ff, mimic);
-        let (q, v, a) = random_state(&model, &p, ff);
+        let (q, v, a) = random_state(&model, &p);
         let mut data = Data::new(&model);
         let f = model.frame_id("tool").unwrap();
         let nv = model.nv();
@@ -275,7 +267,7 @@ proptest! {
     #[test]
     fn bad_inputs_are_typed_errors((p, ff, mimic) in case()) {
         let model = random_model(&p, ff, mimic);
-        let (q, v, a) = random_state(&model, &p, ff);
+        let (q, v, a) = random_state(&model, &p);
         let mut data = Data::new(&model);
         let f = model.frame_id("tool").unwrap();
         let short_q = &q[..q.len() - 1];

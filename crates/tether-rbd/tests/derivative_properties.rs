@@ -11,8 +11,6 @@
 //! `max(1, max |entry|, max |f|)` (the round-off of a difference grows with the function `f`
 //! differentiated: `ε |f| / step`, amplified by the conditioning of `M` for `aba`).
 
-use std::sync::LazyLock;
-
 use nalgebra::{DMatrix, DVector, UnitQuaternion, Vector6};
 use proptest::prelude::*;
 use tether_rbd::{
@@ -30,30 +28,9 @@ const EXACT_TOL: f64 = 1e-10;
 /// Number of random numbers a case draws for its model and state.
 const NPARAM: usize = 120;
 
-static PUMA: LazyLock<Model> = LazyLock::new(|| bundled("models/puma560.urdf", false));
-static PANDA: LazyLock<Model> = LazyLock::new(|| bundled("models/panda.urdf", false));
-static PEDESTAL: LazyLock<Model> = LazyLock::new(|| {
-    bundled(
-        "crates/tether-rbd/tests/data/pinocchio/puma560_pedestal.urdf",
-        true,
-    )
-});
-static MIMIC_ARM: LazyLock<Model> = LazyLock::new(|| {
-    bundled(
-        "crates/tether-rbd/tests/data/pinocchio/mimic_arm.urdf",
-        false,
-    )
-});
-
-fn bundled(file: &str, free_flyer: bool) -> Model {
-    let path = format!("{}/../../{file}", env!("CARGO_MANIFEST_DIR"));
-    let model = if free_flyer {
-        Model::from_urdf_file_with_free_flyer(&path)
-    } else {
-        Model::from_urdf_file(&path)
-    };
-    model.unwrap_or_else(|e| panic!("cannot load {path}: {e}"))
-}
+#[path = "support/bundled.rs"]
+mod bundled;
+use bundled::{MIMIC_ARM, PANDA, PEDESTAL, PUMA};
 
 #[path = "support/random_tree.rs"]
 mod random_tree;
@@ -77,16 +54,7 @@ fn case() -> impl Strategy<Value = (u8, Vec<f64>)> {
 
 /// Random `(q, v, a, tau)` of `model`, quaternions unit.
 fn random_state(model: &Model, p: &[f64]) -> (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>) {
-    let mut ps = Params { p, k: 61 };
-    let mut q: Vec<f64> = (0..model.nq()).map(|_| 2.0 * ps.next()).collect();
-    if model.nq() != model.nv() {
-        let quat = UnitQuaternion::from_scaled_axis(ps.vec3(2.0));
-        q[3..7].copy_from_slice(&[quat.i, quat.j, quat.k, quat.w]);
-    }
-    let nv = model.nv();
-    let v = (0..nv).map(|_| 2.0 * ps.next()).collect();
-    let a = (0..nv).map(|_| 3.0 * ps.next()).collect();
-    let tau = (0..nv).map(|_| 5.0 * ps.next()).collect();
+    let (q, [v, a, tau]) = random_tree::random_state(model, p, 61, [2.0, 3.0, 5.0]);
     (q, v, a, tau)
 }
 

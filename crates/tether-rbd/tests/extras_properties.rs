@@ -8,9 +8,7 @@
 //! Finite differences: central, step `FD_STEP`, through `Model::integrate` (Pinocchio's
 //! `unittest/rnea-derivatives.cpp` pattern); their tolerance is `FD_TOL` relative.
 
-use std::sync::LazyLock;
-
-use nalgebra::{DMatrix, DVector, Isometry3, Matrix3, Point3, UnitQuaternion, Vector3};
+use nalgebra::{DMatrix, DVector, Isometry3, Matrix3, Point3, Vector3};
 use proptest::prelude::*;
 use tether_rbd::{
     aba, center_of_mass, coriolis_matrix, crba, forward_kinematics, gravity_torques,
@@ -33,17 +31,12 @@ const EXACT_TOL: f64 = 1e-10;
 /// Number of random numbers a case draws for its model and state.
 const NPARAM: usize = 120;
 
-static PUMA: LazyLock<Model> = LazyLock::new(|| bundled("puma560.urdf"));
-static PANDA: LazyLock<Model> = LazyLock::new(|| bundled("panda.urdf"));
-
-fn bundled(file: &str) -> Model {
-    let path = format!("{}/../../models/{file}", env!("CARGO_MANIFEST_DIR"));
-    Model::from_urdf_file(&path).unwrap_or_else(|e| panic!("cannot load {path}: {e}"))
-}
+#[path = "support/bundled.rs"]
+mod bundled;
+use bundled::{PANDA, PUMA};
 
 #[path = "support/random_tree.rs"]
 mod random_tree;
-use random_tree::Params;
 
 fn random_tree(p: &[f64], free_flyer: bool, mimic: bool) -> Model {
     random_tree::random_tree(p, free_flyer, mimic, false)
@@ -64,16 +57,7 @@ fn has_free_flyer(model: &Model) -> bool {
 
 /// Random `(q, v, a, b)` of `model` (two velocity-sized vectors `a`, `b`), quaternions unit.
 fn random_state(model: &Model, p: &[f64]) -> (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>) {
-    let mut ps = Params { p, k: 61 };
-    let mut q: Vec<f64> = (0..model.nq()).map(|_| 2.0 * ps.next()).collect();
-    if has_free_flyer(model) {
-        let quat = UnitQuaternion::from_scaled_axis(ps.vec3(2.0));
-        q[3..7].copy_from_slice(&[quat.i, quat.j, quat.k, quat.w]);
-    }
-    let nv = model.nv();
-    let v = (0..nv).map(|_| 2.0 * ps.next()).collect();
-    let a = (0..nv).map(|_| 3.0 * ps.next()).collect();
-    let b = (0..nv).map(|_| 2.0 * ps.next()).collect();
+    let (q, [v, a, b]) = random_tree::random_state(model, p, 61, [2.0, 3.0, 2.0]);
     (q, v, a, b)
 }
 

@@ -8,9 +8,7 @@
 //!   `Model::integrate`), and `∂(Jᵀ W)/∂q` (fixed wrench W) against central differences of
 //!   `frame_jacobian`ᵀ W; tolerance `FD_TOL` relative to `max(1, max |entry|, max |f|)`.
 
-use std::sync::LazyLock;
-
-use nalgebra::{DMatrix, DVector, UnitQuaternion, Vector6};
+use nalgebra::{DMatrix, DVector, Vector6};
 use proptest::prelude::*;
 use tether_rbd::{
     frame_classical_acceleration, frame_jacobian, frame_kinematics_derivatives, Data,
@@ -27,43 +25,15 @@ const EXACT_TOL: f64 = 1e-12;
 const NPARAM: usize = 40;
 const LWA: ReferenceFrame = ReferenceFrame::LocalWorldAligned;
 
-static MODELS: LazyLock<[Model; 4]> = LazyLock::new(|| {
-    [
-        bundled("models/puma560.urdf", false),
-        bundled("models/panda.urdf", false),
-        bundled(
-            "crates/tether-rbd/tests/data/pinocchio/puma560_pedestal.urdf",
-            true,
-        ),
-        bundled(
-            "crates/tether-rbd/tests/data/pinocchio/mimic_arm.urdf",
-            false,
-        ),
-    ]
-});
-
-fn bundled(file: &str, free_flyer: bool) -> Model {
-    let path = format!("{}/../../{file}", env!("CARGO_MANIFEST_DIR"));
-    let model = if free_flyer {
-        Model::from_urdf_file_with_free_flyer(&path)
-    } else {
-        Model::from_urdf_file(&path)
-    };
-    model.unwrap_or_else(|e| panic!("cannot load {path}: {e}"))
-}
+#[path = "support/bundled.rs"]
+mod bundled;
+#[path = "support/random_tree.rs"]
+mod random_tree;
+use bundled::{MIMIC_ARM, PANDA, PEDESTAL, PUMA};
 
 /// Random `(q, v, a)` of `model` from `p` (entries in [−1, 1]), quaternions unit.
 fn random_state(model: &Model, p: &[f64]) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
-    let mut it = p.iter().cycle();
-    let mut next = || *it.next().unwrap();
-    let mut q: Vec<f64> = (0..model.nq()).map(|_| 2.0 * next()).collect();
-    if model.nq() != model.nv() {
-        let axis = nalgebra::Vector3::new(2.0 * next(), 2.0 * next(), 2.0 * next());
-        let quat = UnitQuaternion::from_scaled_axis(axis);
-        q[3..7].copy_from_slice(&[quat.i, quat.j, quat.k, quat.w]);
-    }
-    let v = (0..model.nv()).map(|_| 2.0 * next()).collect();
-    let a = (0..model.nv()).map(|_| 3.0 * next()).collect();
+    let (q, [v, a]) = random_tree::random_state(model, p, 0, [2.0, 3.0]);
     (q, v, a)
 }
 
@@ -125,7 +95,7 @@ fn acceleration(
 type Case = (&'static Model, FrameId, Vec<f64>, Vec<f64>, Vec<f64>);
 
 fn case(which: usize, pick: f64, p: &[f64]) -> Case {
-    let model = &MODELS[which];
+    let model: &Model = [&PUMA, &PANDA, &PEDESTAL, &MIMIC_ARM][which];
     let frame = FrameId(1 + ((model.frames().len() - 1) as f64 * pick) as usize);
     let (q, v, a) = random_state(model, p);
     (model, frame, q, v, a)
@@ -206,7 +176,7 @@ proptest! {
 
 #[test]
 fn wrong_inputs_are_typed_errors() {
-    let (puma, panda) = (&MODELS[0], &MODELS[1]);
+    let (puma, panda): (&Model, &Model) = (&PUMA, &PANDA);
     let mut fd = FrameDerivatives::new(puma);
     let tool = puma.frame_id("tool").unwrap();
     let z = [0.0; 6];

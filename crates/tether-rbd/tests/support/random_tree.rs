@@ -1,5 +1,5 @@
-//! The random test trees of this crate's property tests (included with `#[path]`), drawn from a
-//! vector of parameters in [−1, 1] that proptest generates:
+//! The random test trees and states of this crate's property tests (included with `#[path]`),
+//! drawn from a vector of parameters in [−1, 1] that proptest generates:
 //!
 //! root (revolute, or a free flyer) → `b1` revolute → `b2` prismatic (with a merged fixed child
 //! inertia) → `b3` revolute with armature; a branch `b4` revolute from `b1` → `b5` revolute
@@ -100,4 +100,23 @@ pub fn random_tree(p: &[f64], free_flyer: bool, mimic: bool, frames: bool) -> Mo
         b.set_mimic(b5, mimic).unwrap();
     }
     b.build().unwrap()
+}
+
+/// A random state of `model` drawn from `p` starting at parameter `k`: `q` (entries `2 p`; with
+/// a free flyer, `q[3..7]` then holds a unit quaternion drawn after them) and one
+/// velocity-sized vector per entry of `scales` (entries `scale · p`), in that order.
+pub fn random_state<const N: usize>(
+    model: &Model,
+    p: &[f64],
+    k: usize,
+    scales: [f64; N],
+) -> (Vec<f64>, [Vec<f64>; N]) {
+    let mut ps = Params { p, k };
+    let mut q: Vec<f64> = (0..model.nq()).map(|_| 2.0 * ps.next()).collect();
+    if model.nq() != model.nv() {
+        let quat = UnitQuaternion::from_scaled_axis(ps.vec3(2.0));
+        q[3..7].copy_from_slice(&[quat.i, quat.j, quat.k, quat.w]);
+    }
+    let vectors = scales.map(|scale| (0..model.nv()).map(|_| scale * ps.next()).collect());
+    (q, vectors)
 }
