@@ -11,12 +11,12 @@ mod fourbar;
 
 use std::sync::Arc;
 
-use fourbar::{fourbar_model, odassl_run};
+use fourbar::{fourbar_loop, fourbar_model, odassl_run};
 
-use nalgebra::{DMatrix, Vector3};
+use nalgebra::DMatrix;
 use tether_constrained::{
-    ClosedChain, ClosedChainOptions, ConstrainedError, ConstraintStack, DescriptorOptions,
-    DescriptorSystem, LoopClosure, TorqueInput,
+    ClosedChain, ClosedChainOptions, ConstrainedError, DescriptorOptions, DescriptorSystem,
+    TorqueInput,
 };
 use tether_dae::mechanical::{
     consistent_initial_values, CoordinateProjection, Index1Ode, ProjectionOptions,
@@ -95,16 +95,9 @@ impl<S: MechanicalSystem> StepProjection for Measured<S> {
 #[test]
 fn the_driven_fourbar_stays_closed_for_100_s() {
     let model = fourbar_model();
-    let mut stack = ConstraintStack::new(&model);
-    stack
-        .push_loop(
-            &model,
-            LoopClosure::planar_point("loop", "coupler_end", "rocker_end", Vector3::y()),
-        )
-        .unwrap();
     let (chain, assembly) = ClosedChain::new(
         Arc::clone(&model),
-        stack,
+        fourbar_loop(&model),
         &["crank_joint"],
         &["crank_joint"],
         &[0.0, 0.9, 1.9],

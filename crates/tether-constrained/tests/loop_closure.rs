@@ -11,17 +11,19 @@ mod fourbar;
 use std::f64::consts::PI;
 use std::sync::Arc;
 
-use fourbar::{angle_difference, fourbar_model, freudenstein, odassl_run, A, B, C, D};
+use fourbar::{
+    angle_difference, fourbar_loop, fourbar_model, freudenstein, ggl_run, odassl_run, A, B, C, D,
+};
 
-use nalgebra::{DVector, Matrix2, Vector2, Vector3};
+use nalgebra::{DVector, Matrix2, Vector2};
 use tether_constrained::{
     ConstrainedError, ConstraintStack, DescriptorModel, DescriptorOptions, DescriptorSystem,
     HeldTorque, LoopClosure, DEFAULT_RANK_TOLERANCE,
 };
 use tether_dae::mechanical::{
-    consistent_initial_values, CoordinateProjection, GglDae, Index1Ode, ProjectionOptions,
+    consistent_initial_values, CoordinateProjection, Index1Ode, ProjectionOptions,
 };
-use tether_dae::{Bdf, BdfDae, BdfOptions, DaeIntegrator, MechanicalSystem, OdeIntegrator};
+use tether_dae::{Bdf, BdfOptions, MechanicalSystem, OdeIntegrator};
 use tether_rbd::{kinetic_energy, potential_energy, Data, Model};
 
 type Zero = fn(f64, &[f64], &[f64], &mut [f64]) -> Result<(), ConstrainedError>;
@@ -37,14 +39,7 @@ fn fourbar() -> (Arc<Model>, Arc<ConstraintStack>) {
         model.joint_names(),
         ["crank_joint", "coupler_joint", "rocker_joint"]
     );
-    let mut stack = ConstraintStack::new(&model);
-    // The joint axes are world −y: the mechanism moves in planes y = const.
-    stack
-        .push_loop(
-            &model,
-            LoopClosure::planar_point("loop", "coupler_end", "rocker_end", Vector3::y()),
-        )
-        .unwrap();
+    let stack = fourbar_loop(&model);
     (model, Arc::new(stack))
 }
 
@@ -287,20 +282,14 @@ fn the_unforced_fourbar_stays_on_the_manifold_and_conserves_energy() {
     assert!(de <= bound, "index 1: energy drift {de:e} J");
 
     // GGL (stabilised index 2) with the DAE BDF, the multipliers excluded from the error test.
-    let mut ggl = GglDae::new(descriptor.system(zero as Zero));
+    let sol = ggl_run(
+        descriptor.system(zero as Zero),
+        false,
+        (&q0, &v0),
+        &t_out,
+        tol,
+    );
     let dim = 6 + 2 * 2;
-    let (mut y, mut yp) = (vec![0.0; dim], vec![0.0; dim]);
-    ggl.consistent_derivative(0.0, &q0, &v0, &mut y, &mut yp)
-        .unwrap();
-    let options = BdfOptions {
-        variable_index: Some(ggl.variable_index()),
-        suppress_algebraic: true,
-        ..BdfOptions::with_tolerances(tol, tol)
-    };
-    let sol = BdfDae::new(options)
-        .unwrap()
-        .solve(&mut ggl, 0.0, &y, &yp, &t_out)
-        .unwrap();
     let (phi, gv, de) = output_errors(&model, &mut system, e0, 3, dim, &sol.y);
     println!(
         "ggl: ‖Φ‖∞ {phi:e}, ‖G v‖∞ {gv:e}, |ΔE| {de:e} J; steps {}, f evals {}, fd evals {}, \
@@ -334,25 +323,7 @@ fn odassl_and_ggl<S: MechanicalSystem>(
     let sol = odassl_run(make(), check, (q0, v0), t_out, tol);
     let odassl = (stats(&sol.stats), sol.y);
 
-    let mut ggl = GglDae::new(make());
-    if check {
-        ggl = ggl
-            .with_derivative_check(tether_dae::mechanical::DerivativeCheck::default())
-            .unwrap();
-    }
-    let dim = 6 + 2 * 2;
-    let (mut y, mut yp) = (vec![0.0; dim], vec![0.0; dim]);
-    ggl.consistent_derivative(0.0, q0, v0, &mut y, &mut yp)
-        .unwrap();
-    let options = BdfOptions {
-        variable_index: Some(ggl.variable_index()),
-        suppress_algebraic: true,
-        ..BdfOptions::with_tolerances(tol, tol)
-    };
-    let sol = BdfDae::new(options)
-        .unwrap()
-        .solve(&mut ggl, 0.0, &y, &yp, t_out)
-        .unwrap();
+    let sol = ggl_run(make(), check, (q0, v0), t_out, tol);
     (odassl, (stats(&sol.stats), sol.y))
 }
 

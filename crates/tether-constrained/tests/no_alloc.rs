@@ -30,6 +30,94 @@ fn puma() -> Arc<Model> {
     Arc::new(Model::from_urdf_file(path).unwrap())
 }
 
+/// The state of both tests.
+const Q: [f64; 6] = [0.3, 0.6, -2.9, 0.4, 0.9, -0.5];
+const V: [f64; 6] = [0.4, -0.3, 0.5, 0.7, -0.6, 0.9];
+
+/// The descriptor systems of `stack` on `model`: under zero torque (for the required callbacks)
+/// and under a held torque (for the derivative hooks).
+fn descriptor_systems(
+    model: &Arc<Model>,
+    stack: &Arc<ConstraintStack>,
+) -> (impl MechanicalSystem, impl MechanicalSystem) {
+    let descriptor = DescriptorModel::new(
+        Arc::clone(model),
+        Arc::clone(stack),
+        DescriptorOptions::default(),
+    )
+    .unwrap();
+    (
+        descriptor.system(zero),
+        descriptor.system(HeldTorque::new(DVector::zeros(6))),
+    )
+}
+
+/// Runs `round` twice and asserts that the second run allocates nothing (the first one is not
+/// counted: it may warm up buffers).
+fn assert_second_round_allocates_nothing(mut round: impl FnMut()) {
+    round();
+    let before = allocations();
+    round();
+    let n = allocations() - before;
+    assert_eq!(n, 0, "{n} allocations");
+}
+
+/// The outputs of the descriptor callbacks on the PUMA for `m` constraint rows.
+struct DescriptorOutputs {
+    mass: faer::Mat<f64>,
+    g: faer::Mat<f64>,
+    f: [f64; 6],
+    phi: Vec<f64>,
+    gamma: Vec<f64>,
+    blocks: [faer::Mat<f64>; 4],
+    dgamma_dq: faer::Mat<f64>,
+    dgamma_dv: faer::Mat<f64>,
+}
+
+impl DescriptorOutputs {
+    fn new(m: usize) -> Self {
+        Self {
+            mass: faer::Mat::zeros(6, 6),
+            g: faer::Mat::zeros(m, 6),
+            f: [0.0; 6],
+            phi: vec![0.0; m],
+            gamma: vec![0.0; m],
+            blocks: [(); 4].map(|_| faer::Mat::zeros(6, 6)),
+            dgamma_dq: faer::Mat::zeros(m, 6),
+            dgamma_dv: faer::Mat::zeros(m, 6),
+        }
+    }
+
+    /// Every required callback of `system` and every derivative hook of `held` at `t = 0.1`,
+    /// with the multipliers `mu` in the transpose product.
+    fn evaluate(
+        &mut self,
+        system: &mut impl MechanicalSystem,
+        held: &mut impl MechanicalSystem,
+        (q, v, mu): (&[f64], &[f64], &[f64]),
+    ) {
+        system.mass_matrix(0.1, q, self.mass.as_mut()).unwrap();
+        system.forces(0.1, q, v, &mut self.f).unwrap();
+        system.constraint(0.1, q, &mut self.phi).unwrap();
+        system.constraint_jacobian(0.1, q, self.g.as_mut()).unwrap();
+        system.gamma(0.1, q, v, &mut self.gamma).unwrap();
+        let [b0, b1, b2, b3] = &mut self.blocks;
+        held.forces_jacobians(0.1, q, v, b0.as_mut(), b1.as_mut())
+            .unwrap();
+        held.mass_matrix_product_derivative(0.1, q, v, b2.as_mut())
+            .unwrap();
+        held.constraint_jacobian_transpose_product_derivative(0.1, q, mu, b3.as_mut())
+            .unwrap();
+        let (gq, gv) = (&mut self.dgamma_dq, &mut self.dgamma_dv);
+        held.constraint_jacobian_product_derivative(0.1, q, v, gq.as_mut())
+            .unwrap();
+        held.gamma_jacobians(0.1, q, v, gq.as_mut(), gv.as_mut())
+            .unwrap();
+        held.constraint_time_derivative_jacobian(0.1, q, gq.as_mut())
+            .unwrap();
+    }
+}
+
 #[test]
 fn evaluations_allocate_nothing() {
     let model = puma();
@@ -46,20 +134,12 @@ fn evaluations_allocate_nothing() {
         )
         .unwrap();
     let stack = Arc::new(stack);
-    let q = [0.3, 0.6, -2.9, 0.4, 0.9, -0.5];
-    let v = [0.4, -0.3, 0.5, 0.7, -0.6, 0.9];
+    let (q, v) = (Q, V);
     let mut rbd = Data::new(&model);
     let mut out = stack.data();
-    let descriptor = DescriptorModel::new(
-        Arc::clone(&model),
-        Arc::clone(&stack),
-        DescriptorOptions::default(),
-    )
-    .unwrap();
-    let mut system = descriptor.system(zero);
-    let mut held = descriptor.system(HeldTorque::new(DVector::zeros(6)));
-    let mut blocks = [(); 4].map(|_| faer::Mat::<f64>::zeros(6, 6));
-    let (mut gq, mut gv) = (faer::Mat::<f64>::zeros(2, 6), faer::Mat::<f64>::zeros(2, 6));
+    let (mut system, mut held) = descriptor_systems(&model, &stack);
+    let mut outputs = DescriptorOutputs::new(2);
+    let mu = [0.3, -0.2];
     let reduced = ReducedTaskModel::new(
         Arc::clone(&model),
         "tool",
@@ -68,40 +148,15 @@ fn evaluations_allocate_nothing() {
     )
     .unwrap();
     let mut ode = reduced.system(zero);
-    let (mut mass, mut g) = (faer::Mat::<f64>::zeros(6, 6), faer::Mat::<f64>::zeros(2, 6));
-    let (mut f, mut phi, mut gamma) = ([0.0; 6], [0.0; 2], [0.0; 2]);
     let y: Vec<f64> = q.iter().chain(&v).copied().collect();
     let mut dy = [0.0; 12];
-    let mut round = |count: bool| {
-        let before = allocations();
+    assert_second_round_allocates_nothing(|| {
         stack
             .evaluate(&model, &mut rbd, &mut out, 0.1, &q, &v)
             .unwrap();
-        system.mass_matrix(0.1, &q, mass.as_mut()).unwrap();
-        system.forces(0.1, &q, &v, &mut f).unwrap();
-        system.constraint(0.1, &q, &mut phi).unwrap();
-        system.constraint_jacobian(0.1, &q, g.as_mut()).unwrap();
-        system.gamma(0.1, &q, &v, &mut gamma).unwrap();
+        outputs.evaluate(&mut system, &mut held, (&q, &v, &mu));
         ode.rhs(0.1, &y, &mut dy).unwrap();
-        let [b0, b1, b2, b3] = &mut blocks;
-        held.forces_jacobians(0.1, &q, &v, b0.as_mut(), b1.as_mut())
-            .unwrap();
-        held.mass_matrix_product_derivative(0.1, &q, &v, b2.as_mut())
-            .unwrap();
-        held.constraint_jacobian_transpose_product_derivative(0.1, &q, &phi, b3.as_mut())
-            .unwrap();
-        held.constraint_jacobian_product_derivative(0.1, &q, &v, gq.as_mut())
-            .unwrap();
-        held.gamma_jacobians(0.1, &q, &v, gq.as_mut(), gv.as_mut())
-            .unwrap();
-        held.constraint_time_derivative_jacobian(0.1, &q, gq.as_mut())
-            .unwrap();
-        if count {
-            assert_eq!(allocations() - before, 0, "an evaluation allocated");
-        }
-    };
-    round(false);
-    round(true);
+    });
 }
 
 /// Rows of the loop stack of [`loop_evaluations_allocate_nothing`].
@@ -138,25 +193,14 @@ fn loop_evaluations_allocate_nothing() {
         .unwrap();
     let stack = Arc::new(stack);
     assert!(stack.has_derivatives());
-    let q = [0.3, 0.6, -2.9, 0.4, 0.9, -0.5];
-    let v = [0.4, -0.3, 0.5, 0.7, -0.6, 0.9];
+    let (q, v) = (Q, V);
     let mut rbd = Data::new(&model);
     let mut out = stack.data();
-    let descriptor = DescriptorModel::new(
-        Arc::clone(&model),
-        Arc::clone(&stack),
-        DescriptorOptions::default(),
-    )
-    .unwrap();
-    let mut system = descriptor.system(zero);
-    let mut held = descriptor.system(HeldTorque::new(DVector::zeros(6)));
-    let (mut mass, mut g) = (faer::Mat::<f64>::zeros(6, 6), faer::Mat::<f64>::zeros(M, 6));
-    let (mut f, mut phi, mut gamma, mut gv) = ([0.0; 6], [0.0; M], [0.0; M], [0.0; M]);
+    let (mut system, mut held) = descriptor_systems(&model, &stack);
+    let mut outputs = DescriptorOutputs::new(M);
+    let mut gv = [0.0; M];
     let mu: Vec<f64> = (0..M).map(|i| 0.1 * i as f64 - 0.5).collect();
-    let mut blocks = [(); 4].map(|_| faer::Mat::<f64>::zeros(6, 6));
-    let (mut gq, mut gdv) = (faer::Mat::<f64>::zeros(M, 6), faer::Mat::<f64>::zeros(M, 6));
-    let mut round = |count: bool| {
-        let before = allocations();
+    assert_second_round_allocates_nothing(|| {
         stack
             .evaluate(&model, &mut rbd, &mut out, 0.1, &q, &v)
             .unwrap();
@@ -169,11 +213,6 @@ fn loop_evaluations_allocate_nothing() {
         stack
             .evaluate_velocity_residual(&model, &mut rbd, &mut out, 0.1, &q, &v, &mut gv)
             .unwrap();
-        system.mass_matrix(0.1, &q, mass.as_mut()).unwrap();
-        system.forces(0.1, &q, &v, &mut f).unwrap();
-        system.constraint(0.1, &q, &mut phi).unwrap();
-        system.constraint_jacobian(0.1, &q, g.as_mut()).unwrap();
-        system.gamma(0.1, &q, &v, &mut gamma).unwrap();
         stack
             .evaluate_derivatives(&model, &mut rbd, &mut out, 0.1, &q, &v)
             .unwrap();
@@ -183,25 +222,7 @@ fn loop_evaluations_allocate_nothing() {
         stack
             .jacobian_transpose_product_derivative(&model, &mut rbd, &mut out, 0.1, &q, &mu)
             .unwrap();
-        let [b0, b1, b2, b3] = &mut blocks;
-        held.forces_jacobians(0.1, &q, &v, b0.as_mut(), b1.as_mut())
-            .unwrap();
-        held.mass_matrix_product_derivative(0.1, &q, &v, b2.as_mut())
-            .unwrap();
-        held.constraint_jacobian_transpose_product_derivative(0.1, &q, &mu, b3.as_mut())
-            .unwrap();
-        held.constraint_jacobian_product_derivative(0.1, &q, &v, gq.as_mut())
-            .unwrap();
-        held.gamma_jacobians(0.1, &q, &v, gq.as_mut(), gdv.as_mut())
-            .unwrap();
-        held.constraint_time_derivative_jacobian(0.1, &q, gq.as_mut())
-            .unwrap();
-        let n = allocations() - before;
-        if count {
-            assert_eq!(n, 0, "{n} allocations");
-        }
-    };
-    round(false);
-    round(true);
+        outputs.evaluate(&mut system, &mut held, (&q, &v, &mu));
+    });
     assert!(held.has_derivatives());
 }

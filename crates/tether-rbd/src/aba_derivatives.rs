@@ -48,7 +48,7 @@ use crate::rnea_derivatives::{
     body_dynamics, body_kinematics, check_derivative_buffers, derivatives_backward,
     derivatives_forward,
 };
-use crate::spatial::{force_cross, motion_cross, Se3};
+use crate::spatial::{force_cross, motion_cross};
 use crate::RbdError;
 
 /// `out = −a · b` (all nv × nv, column-major). The entries of `b` between joints on different
@@ -130,10 +130,7 @@ fn aba_sweep_into(
 ) -> Result<(), RbdError> {
     let nb = model.parents.len() - 1;
     let nv = model.nv;
-    let g = model.gravity;
-    ws.o[0] = Se3::identity();
-    ws.ov[0] = Vector6::zeros();
-    ws.oa[0] = Vector6::new(-g.x, -g.y, -g.z, 0.0, 0.0, 0.0);
+    ws.start_forward_pass(&model.gravity);
     let mut col = 0;
     for i in 1..=nb {
         let vj = body_kinematics(model, ws, i, col, q, v);

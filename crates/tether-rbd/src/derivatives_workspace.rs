@@ -67,6 +67,14 @@ pub(crate) struct DerivativesWorkspace {
 }
 
 impl DerivativesWorkspace {
+    /// The universe at the start of a forward pass: at the world origin, at rest, and
+    /// accelerating at `−gravity`, so that every body's acceleration includes gravity.
+    pub fn start_forward_pass(&mut self, gravity: &Vector3<f64>) {
+        self.o[0] = Se3::identity();
+        self.ov[0] = Vector6::zeros();
+        self.oa[0] = Vector6::new(-gravity.x, -gravity.y, -gravity.z, 0.0, 0.0, 0.0);
+    }
+
     /// Allocates every buffer for `model`.
     pub fn new(model: &Model) -> Self {
         let n = model.nbodies() + 1;

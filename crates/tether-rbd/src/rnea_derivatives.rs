@@ -57,7 +57,7 @@ use crate::data::Data;
 use crate::derivatives_workspace::DerivativesWorkspace;
 use crate::model::Model;
 use crate::rnea::check_inputs;
-use crate::spatial::{force_cross, motion_cross, OriginInertia, Se3};
+use crate::spatial::{force_cross, motion_cross, OriginInertia};
 use crate::world_placement::{joint_sin_cos, world_placement_sc};
 use crate::RbdError;
 
@@ -232,11 +232,8 @@ pub(crate) fn derivatives_forward(
     a: &[f64],
     f_ext: Option<&[Vector6<f64>]>,
 ) {
-    let g = model.gravity;
     let nb = model.parents.len() - 1;
-    ws.o[0] = Se3::identity();
-    ws.ov[0] = Vector6::zeros();
-    ws.oa[0] = Vector6::new(-g.x, -g.y, -g.z, 0.0, 0.0, 0.0);
+    ws.start_forward_pass(&model.gravity);
     let mut col = 0;
     for i in 1..=nb {
         let vj = body_kinematics(model, ws, i, col, q, v);
@@ -473,7 +470,7 @@ pub fn rnea_derivatives_with_external_forces<'d>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::spatial::Inertia;
+    use crate::spatial::{Inertia, Se3};
     use nalgebra::{Isometry3, Matrix6, Translation3, UnitQuaternion};
 
     fn motion_matrix(m: &Vector6<f64>) -> Matrix6<f64> {

@@ -1,18 +1,37 @@
-//! What the closed-chain tests share: the four-bar of `models/fourbar.urdf` and an ODASSL run
-//! of a mechanical system (included with `#[path]` by the tests that use it; each uses a part).
+//! What the closed-chain tests share: the four-bar of `models/fourbar.urdf` with its loop, and
+//! the ODASSL and GGL runs of a mechanical system (included with `#[path]` by the tests that use
+//! it; each uses a part).
 #![allow(dead_code)]
 
 use std::f64::consts::PI;
 use std::sync::Arc;
 
-use tether_dae::mechanical::{DerivativeCheck, OverdeterminedMechanical};
-use tether_dae::{BdfOptions, DaeIntegrator, MechanicalSystem, Odassl, OdasslOptions, Solution};
+use nalgebra::Vector3;
+use tether_constrained::{ConstraintStack, LoopClosure};
+use tether_dae::mechanical::{DerivativeCheck, GglDae, OverdeterminedMechanical};
+use tether_dae::{
+    BdfDae, BdfOptions, DaeIntegrator, ImplicitDae, MechanicalSystem, Odassl, OdasslOptions,
+    Solution,
+};
 use tether_rbd::Model;
 
 /// `models/fourbar.urdf`.
 pub fn fourbar_model() -> Arc<Model> {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/fourbar.urdf");
     Arc::new(Model::from_urdf_file(path).unwrap())
+}
+
+/// The loop of the four-bar `model`: the coupler's end held to the rocker's by a planar point
+/// closure (the joint axes are world −y: the mechanism moves in planes y = const).
+pub fn fourbar_loop(model: &Model) -> ConstraintStack {
+    let mut stack = ConstraintStack::new(model);
+    stack
+        .push_loop(
+            model,
+            LoopClosure::planar_point("loop", "coupler_end", "rocker_end", Vector3::y()),
+        )
+        .unwrap();
+    stack
 }
 
 /// ODASSL (outputs projected, rtol = atol = `tol`) on the overdetermined form of `system` from
@@ -42,6 +61,36 @@ pub fn odassl_run<S: MechanicalSystem>(
     Odassl::new(options)
         .unwrap()
         .solve(&mut od, 0.0, &y, &yp, t_out)
+        .unwrap()
+}
+
+/// GGL (stabilised index 2) of `system` with the DAE BDF at rtol = atol = `tol` from the
+/// consistent `(q0, v0)`, the multipliers excluded from the error test, with the derivative
+/// check on the first matrix if `check`.
+pub fn ggl_run<S: MechanicalSystem>(
+    system: S,
+    check: bool,
+    (q0, v0): (&[f64], &[f64]),
+    t_out: &[f64],
+    tol: f64,
+) -> Solution {
+    let mut ggl = GglDae::new(system);
+    if check {
+        ggl = ggl
+            .with_derivative_check(DerivativeCheck::default())
+            .unwrap();
+    }
+    let (mut y, mut yp) = (vec![0.0; ggl.dim()], vec![0.0; ggl.dim()]);
+    ggl.consistent_derivative(0.0, q0, v0, &mut y, &mut yp)
+        .unwrap();
+    let options = BdfOptions {
+        variable_index: Some(ggl.variable_index()),
+        suppress_algebraic: true,
+        ..BdfOptions::with_tolerances(tol, tol)
+    };
+    BdfDae::new(options)
+        .unwrap()
+        .solve(&mut ggl, 0.0, &y, &yp, t_out)
         .unwrap()
 }
 

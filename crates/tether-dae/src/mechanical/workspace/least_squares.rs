@@ -194,30 +194,23 @@ mod tests {
         let mut system = Twice;
         let mut ws = MechanicalWorkspace::new(2, 2);
         let (mut vdot, mut lambda) = ([0.0; 2], [0.0; 2]);
-        let err = ws.accelerations(
-            &mut system,
-            0.0,
-            &[0.0; 2],
-            &[0.0; 2],
-            None,
-            &mut vdot,
-            &mut lambda,
-        );
+        let mut solve = |ws: &mut MechanicalWorkspace| {
+            ws.accelerations(
+                &mut system,
+                0.0,
+                &[0.0; 2],
+                &[0.0; 2],
+                None,
+                &mut vdot,
+                &mut lambda,
+            )
+        };
         assert!(matches!(
-            err,
+            solve(&mut ws),
             Err(crate::DaeError::RankDeficientConstraints { rows: 2, rank: 1 })
         ));
         ws.set_rank_deficiency(RankDeficiency::LeastSquares);
-        ws.accelerations(
-            &mut system,
-            0.0,
-            &[0.0; 2],
-            &[0.0; 2],
-            None,
-            &mut vdot,
-            &mut lambda,
-        )
-        .unwrap();
+        solve(&mut ws).unwrap();
         assert_eq!((ws.rank(), ws.counts.rank_deficient_factorizations), (1, 1));
         // One row alone: M a − g μ = f, g a = γ, μ its multiplier (2 × 2 by hand).
         let (m, g, f, gamma) = ([[2.0, 0.3], [0.3, 1.0]], [1.0, 2.0], [1.0, -2.0], 0.5);
