@@ -212,7 +212,8 @@ fn the_unforced_fourbar_stays_on_the_manifold_and_conserves_energy() {
         DescriptorOptions::default(),
     )
     .unwrap();
-    let mut system = descriptor.system(zero as Zero);
+    let unforced = || descriptor.system(zero as Zero);
+    let mut system = unforced();
     assert_eq!((system.n(), system.m()), (3, 2));
     assert!(!system.has_derivatives());
     let [q0, v0] = start(&model, &stack, &mut system);
@@ -223,13 +224,7 @@ fn the_unforced_fourbar_stays_on_the_manifold_and_conserves_energy() {
     let bound = 5e-6;
 
     // ODASSL on the overdetermined system (q, v): index-1 part plus Φ = 0 and G v = 0.
-    let sol = odassl_run(
-        descriptor.system(zero as Zero),
-        false,
-        (&q0, &v0),
-        &t_out,
-        tol,
-    );
+    let sol = odassl_run(unforced(), false, (&q0, &v0), &t_out, tol);
     assert_eq!(sol.len(), t_out.len());
     let (phi, gv, de) = output_errors(&model, &mut system, e0, 3, 6, &sol.y);
     println!(
@@ -252,12 +247,9 @@ fn the_unforced_fourbar_stays_on_the_manifold_and_conserves_energy() {
     assert!(swing > 0.5, "crank swing {swing}");
 
     // Index 1 + coordinate projection after every step, BDF.
-    let mut ode = Index1Ode::new(descriptor.system(zero as Zero));
-    let mut projection = CoordinateProjection::new(
-        descriptor.system(zero as Zero),
-        ProjectionOptions::default(),
-    )
-    .unwrap();
+    let mut ode = Index1Ode::new(unforced());
+    let mut projection =
+        CoordinateProjection::new(unforced(), ProjectionOptions::default()).unwrap();
     let y0: Vec<f64> = q0.iter().chain(&v0).copied().collect();
     let sol = Bdf::new(BdfOptions::with_tolerances(tol, tol))
         .unwrap()
@@ -282,13 +274,7 @@ fn the_unforced_fourbar_stays_on_the_manifold_and_conserves_energy() {
     assert!(de <= bound, "index 1: energy drift {de:e} J");
 
     // GGL (stabilised index 2) with the DAE BDF, the multipliers excluded from the error test.
-    let sol = ggl_run(
-        descriptor.system(zero as Zero),
-        false,
-        (&q0, &v0),
-        &t_out,
-        tol,
-    );
+    let sol = ggl_run(unforced(), false, (&q0, &v0), &t_out, tol);
     let dim = 6 + 2 * 2;
     let (phi, gv, de) = output_errors(&model, &mut system, e0, 3, dim, &sol.y);
     println!(

@@ -255,22 +255,16 @@ fn puma_link3_halves_merge_to_the_published_inertia() {
 
 #[test]
 fn missing_parent_or_child_link_is_named() {
-    let err = load(&(link("a") + &joint("j", "revolute", "nowhere", "a", ""))).unwrap_err();
-    assert_eq!(
-        err,
-        RbdError::UnknownLink {
-            joint: "j".into(),
-            link: "nowhere".into()
-        }
-    );
-    let err = load(&(link("a") + &joint("j", "revolute", "a", "ghost", ""))).unwrap_err();
-    assert_eq!(
-        err,
-        RbdError::UnknownLink {
-            joint: "j".into(),
-            link: "ghost".into()
-        }
-    );
+    for (parent, child, missing) in [("nowhere", "a", "nowhere"), ("a", "ghost", "ghost")] {
+        let err = load(&(link("a") + &joint("j", "revolute", parent, child, ""))).unwrap_err();
+        assert_eq!(
+            err,
+            RbdError::UnknownLink {
+                joint: "j".into(),
+                link: missing.into()
+            }
+        );
+    }
 }
 
 #[test]
@@ -286,40 +280,43 @@ fn two_roots_are_listed() {
 
 #[test]
 fn cycles_and_second_parents_are_not_trees() {
-    // b gets a second parent.
-    let body = link("a")
-        + &link("b")
-        + &link("c")
-        + &joint("j1", "revolute", "a", "b", "")
-        + &joint("j2", "revolute", "c", "b", "");
-    assert_eq!(
-        load(&body).unwrap_err(),
-        RbdError::NotATree {
-            link: "b".into(),
-            joint: "j2".into()
-        }
-    );
-    // Every link has a parent: a pure cycle.
-    let body = link("a")
-        + &link("b")
-        + &joint("j1", "revolute", "a", "b", "")
-        + &joint("j2", "revolute", "b", "a", "");
-    assert_eq!(load(&body).unwrap_err(), RbdError::NoRoot);
-    // A cycle beside a proper root.
-    let body = link("r")
-        + &link("a")
-        + &link("b")
-        + &joint("j0", "revolute", "r", "x", "")
-        + &link("x")
-        + &joint("j1", "revolute", "a", "b", "")
-        + &joint("j2", "revolute", "b", "a", "");
-    assert_eq!(
-        load(&body).unwrap_err(),
-        RbdError::NotATree {
-            link: "a".into(),
-            joint: "j2".into()
-        }
-    );
+    let not_a_tree = |link: &str| RbdError::NotATree {
+        link: link.into(),
+        joint: "j2".into(),
+    };
+    let cases = [
+        // b gets a second parent.
+        (
+            link("a")
+                + &link("b")
+                + &link("c")
+                + &joint("j1", "revolute", "a", "b", "")
+                + &joint("j2", "revolute", "c", "b", ""),
+            not_a_tree("b"),
+        ),
+        // Every link has a parent: a pure cycle.
+        (
+            link("a")
+                + &link("b")
+                + &joint("j1", "revolute", "a", "b", "")
+                + &joint("j2", "revolute", "b", "a", ""),
+            RbdError::NoRoot,
+        ),
+        // A cycle beside a proper root.
+        (
+            link("r")
+                + &link("a")
+                + &link("b")
+                + &joint("j0", "revolute", "r", "x", "")
+                + &link("x")
+                + &joint("j1", "revolute", "a", "b", "")
+                + &joint("j2", "revolute", "b", "a", ""),
+            not_a_tree("a"),
+        ),
+    ];
+    for (body, expected) in cases {
+        assert_eq!(load(&body).unwrap_err(), expected);
+    }
     // A link that is its own parent.
     let body = link("a")
         + &link("b")
