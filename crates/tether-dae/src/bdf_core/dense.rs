@@ -21,7 +21,7 @@ use faer::linalg::lu::partial_pivoting::{factor as lu_factor, solve as lu_solve}
 use faer::linalg::qr::no_pivoting::factor as qr_factor;
 use faer::linalg::triangular_solve;
 use faer::perm::PermRef;
-use faer::{Conj, Mat, MatMut, Par};
+use faer::{Conj, Mat, MatMut, MatRef, Par};
 
 use super::corrector::SetupFailure;
 use crate::SolverStats;
@@ -135,6 +135,11 @@ impl DenseLu {
     }
 }
 
+/// faer's product of a block of Householder reflectors (basis, factor) with a matrix, in place:
+/// `Q x` or `Qᵀ x`.
+type HouseholderProduct =
+    fn(MatRef<'_, f64>, MatRef<'_, f64>, Conj, MatMut<'_, f64>, Par, &mut MemStack);
+
 /// Householder QR `A = Q R` of a `rows × cols` matrix, `rows ≥ cols`, held in place.
 pub(crate) struct DenseQr {
     a: Mat<f64>,
@@ -225,27 +230,28 @@ impl DenseQr {
 
     /// `x ← Qᵀ x` for a block `x` with `rows` rows.
     pub(crate) fn apply_qt(&mut self, x: MatMut<'_, f64>) {
-        if self.a.ncols() == 0 {
-            return;
-        }
-        let stack = MemStack::new(&mut self.scratch);
-        householder::apply_block_householder_sequence_transpose_on_the_left_in_place_with_conj(
-            self.a.as_ref(),
-            self.coeff.as_ref(),
-            Conj::No,
+        self.apply_householder(
+            householder::apply_block_householder_sequence_transpose_on_the_left_in_place_with_conj,
             x,
-            Par::Seq,
-            stack,
         );
     }
 
     /// `x ← Q x` for a block `x` with `rows` rows.
     pub(crate) fn apply_q(&mut self, x: MatMut<'_, f64>) {
+        self.apply_householder(
+            householder::apply_block_householder_sequence_on_the_left_in_place_with_conj,
+            x,
+        );
+    }
+
+    /// `x ← Q x` or `x ← Qᵀ x`, as `product` forms it from the stored reflectors; nothing
+    /// without columns (no reflectors).
+    fn apply_householder(&mut self, product: HouseholderProduct, x: MatMut<'_, f64>) {
         if self.a.ncols() == 0 {
             return;
         }
         let stack = MemStack::new(&mut self.scratch);
-        householder::apply_block_householder_sequence_on_the_left_in_place_with_conj(
+        product(
             self.a.as_ref(),
             self.coeff.as_ref(),
             Conj::No,
