@@ -24,7 +24,7 @@ use crate::cholesky::{factor_in_place, solve_in_place};
 use crate::crba::crba_pass;
 use crate::data::Data;
 use crate::kinematics::{joint_motion, local_placement};
-use crate::model::{check_configuration, check_vector, Model};
+use crate::model::{check_state, Model};
 use crate::rnea::rnea_pass;
 use crate::spatial::{force_cross, motion_cross, Se3};
 use crate::RbdError;
@@ -175,9 +175,7 @@ pub fn aba<'d>(
     tau: &[f64],
 ) -> Result<&'d DVector<f64>, RbdError> {
     data.check_fits(model)?;
-    check_configuration(model, q)?;
-    check_vector("v", v, model.nv)?;
-    check_vector("tau", tau, model.nv)?;
+    check_state(model, q, &[("v", v), ("tau", tau)])?;
     aba_pass(model, data, q, v, tau)?;
     Ok(&data.ddq)
 }

@@ -43,7 +43,7 @@ use crate::aba::aba_pass;
 use crate::cholesky::{factor_in_place, inverse_from_factor};
 use crate::data::Data;
 use crate::derivatives_workspace::DerivativesWorkspace;
-use crate::model::{check_configuration, check_vector, Model};
+use crate::model::{check_state, Model};
 use crate::rnea_derivatives::{
     body_dynamics, body_kinematics, check_derivative_buffers, derivatives_backward,
     derivatives_forward,
@@ -286,9 +286,7 @@ pub fn aba_derivatives<'d>(
 ) -> Result<AbaDerivatives<'d>, RbdError> {
     data.check_fits(model)?;
     check_derivative_buffers(model, data)?;
-    check_configuration(model, q)?;
-    check_vector("v", v, model.nv)?;
-    check_vector("tau", tau, model.nv)?;
+    check_state(model, q, &[("v", v), ("tau", tau)])?;
     if model.has_mimic {
         aba_pass(model, data, q, v, tau)?;
         data.prepare_mass_matrix(model);

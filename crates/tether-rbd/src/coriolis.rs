@@ -45,7 +45,7 @@ use crate::branch_zeros::put;
 use crate::data::Data;
 use crate::dynamics_workspace::{column_scale, world_subspace, DynamicsWorkspace};
 use crate::kinematics::local_placement;
-use crate::model::{check_configuration, check_vector, Model};
+use crate::model::{check_state, Model};
 use crate::spatial::{motion_cross, OriginInertia, Se3};
 use crate::RbdError;
 
@@ -62,8 +62,7 @@ pub fn coriolis_matrix<'d>(
     v: &[f64],
 ) -> Result<&'d DMatrix<f64>, RbdError> {
     data.check_fits(model)?;
-    check_configuration(model, q)?;
-    check_vector("v", v, model.nv())?;
+    check_state(model, q, &[("v", v)])?;
     let ws = &mut data.dynamics;
     forward_pass(model, ws, q, v);
     backward_pass(model, ws);

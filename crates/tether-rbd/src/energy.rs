@@ -21,7 +21,7 @@ use nalgebra::Vector3;
 
 use crate::data::Data;
 use crate::dynamics_workspace::DynamicsWorkspace;
-use crate::model::{check_configuration, check_vector, Model};
+use crate::model::{check_configuration, check_state, Model};
 use crate::RbdError;
 
 /// Kinetic energy `T(q, v)` \[J\], armature included.
@@ -37,8 +37,7 @@ pub fn kinetic_energy(
     v: &[f64],
 ) -> Result<f64, RbdError> {
     data.check_fits(model)?;
-    check_configuration(model, q)?;
-    check_vector("v", v, model.nv())?;
+    check_state(model, q, &[("v", v)])?;
     let ws = &mut data.dynamics;
     ws.kinematics(model, q, Some(v));
     let mut twice = 0.0;

@@ -14,7 +14,7 @@ use nalgebra::{Vector3, Vector6};
 
 use crate::data::Data;
 use crate::jacobian::ReferenceFrame;
-use crate::model::{check_configuration, check_frame, check_vector, FrameId, Model};
+use crate::model::{check_frame, check_state, FrameId, Model};
 use crate::RbdError;
 
 /// Classical acceleration of `frame` (linear first) at `(q, v, a)` in `rf`. Uses the internal
@@ -34,9 +34,7 @@ pub fn frame_classical_acceleration(
     rf: ReferenceFrame,
 ) -> Result<Vector6<f64>, RbdError> {
     data.check_fits(model)?;
-    check_configuration(model, q)?;
-    check_vector("v", v, model.nv)?;
-    check_vector("a", a, model.nv)?;
+    check_state(model, q, &[("v", v), ("a", a)])?;
     check_frame(model, frame)?;
     // the forward pass over the frame's support only (the other bodies do not move it)
     let body = model.frames[frame.0].body.0;

@@ -45,7 +45,7 @@ use nalgebra::{DMatrix, Vector3, Vector6};
 
 use crate::crba::{unit_motion, world_subspace};
 use crate::jacobian::{check_matrix, parts};
-use crate::model::{check_configuration, check_frame, check_vector, FrameId, Model};
+use crate::model::{check_frame, check_state, check_vector, FrameId, Model};
 use crate::spatial::{motion_cross, Se3};
 use crate::world_placement::world_placement;
 use crate::RbdError;
@@ -217,9 +217,7 @@ pub fn frame_kinematics_derivatives(
     frame: FrameId,
 ) -> Result<(), RbdError> {
     out.check_fits(model)?;
-    check_configuration(model, q)?;
-    check_vector("v", v, model.nv)?;
-    check_vector("a", a, model.nv)?;
+    check_state(model, q, &[("v", v), ("a", a)])?;
     check_frame(model, frame)?;
     let body = model.frames[frame.0].body.0;
     forward_pass(model, out, body, q, v, a);

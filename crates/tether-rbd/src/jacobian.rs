@@ -30,7 +30,7 @@ use nalgebra::{DMatrix, Matrix3, Vector3, Vector6};
 
 use crate::data::Data;
 use crate::joint::JointModel;
-use crate::model::{check_configuration, check_frame, check_vector, FrameId, Model};
+use crate::model::{check_configuration, check_frame, check_state, FrameId, Model};
 use crate::spatial::{motion_cross, Se3};
 use crate::world_placement::world_placement;
 use crate::RbdError;
@@ -204,8 +204,7 @@ pub fn frame_jacobian_time_variation(
     djac: &mut DMatrix<f64>,
 ) -> Result<(), RbdError> {
     data.check_fits(model)?;
-    check_configuration(model, q)?;
-    check_vector("v", v, model.nv)?;
+    check_state(model, q, &[("v", v)])?;
     check_frame(model, frame)?;
     check_matrix("djac", djac, 6, model.nv)?;
     let body = model.frames[frame.0].body.0;

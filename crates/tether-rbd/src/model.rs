@@ -377,6 +377,20 @@ pub(crate) fn check_configuration(model: &Model, q: &[f64]) -> Result<(), RbdErr
     Ok(())
 }
 
+/// Checks `q` ([`check_configuration`]), then each named velocity-sized vector of `vectors`
+/// ([`check_vector`], length nv), in that order: the error is that of the first bad input.
+pub(crate) fn check_state(
+    model: &Model,
+    q: &[f64],
+    vectors: &[(&'static str, &[f64])],
+) -> Result<(), RbdError> {
+    check_configuration(model, q)?;
+    for &(what, x) in vectors {
+        check_vector(what, x, model.nv)?;
+    }
+    Ok(())
+}
+
 /// Checks that a frame id exists.
 pub(crate) fn check_frame(model: &Model, frame: FrameId) -> Result<(), RbdError> {
     if frame.0 >= model.frames.len() {

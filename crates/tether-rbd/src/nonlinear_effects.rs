@@ -8,7 +8,7 @@
 use nalgebra::DVector;
 
 use crate::data::Data;
-use crate::model::{check_configuration, check_vector, Model};
+use crate::model::{check_configuration, check_state, Model};
 use crate::rnea::rnea_pass;
 use crate::RbdError;
 
@@ -24,8 +24,7 @@ pub fn nonlinear_effects<'d>(
     v: &[f64],
 ) -> Result<&'d DVector<f64>, RbdError> {
     data.check_fits(model)?;
-    check_configuration(model, q)?;
-    check_vector("v", v, model.nv)?;
+    check_state(model, q, &[("v", v)])?;
     rnea_pass(model, data, q, Some(v), None, None, true);
     data.nle.copy_from(&data.tau);
     Ok(&data.nle)

@@ -42,7 +42,7 @@ use crate::dynamics_workspace::{
     column_scale, world_subspace, DynamicsWorkspace, PARAMETERS_PER_BODY,
 };
 use crate::kinematics::{joint_motion, kinematics_pass};
-use crate::model::{check_configuration, check_vector, Model};
+use crate::model::{check_state, Model};
 use crate::spatial::motion_cross;
 use crate::RbdError;
 
@@ -64,9 +64,7 @@ pub fn joint_torque_regressor<'d>(
     a: &[f64],
 ) -> Result<&'d DMatrix<f64>, RbdError> {
     data.check_fits(model)?;
-    check_configuration(model, q)?;
-    check_vector("v", v, model.nv())?;
-    check_vector("a", a, model.nv())?;
+    check_state(model, q, &[("v", v), ("a", a)])?;
     let ws = &mut data.dynamics;
     newton_euler_pass(model, ws, q, v, a);
     project_joint_torque(model, ws);
@@ -90,10 +88,7 @@ pub fn slotine_li_regressor<'d>(
     a_r: &[f64],
 ) -> Result<&'d DMatrix<f64>, RbdError> {
     data.check_fits(model)?;
-    check_configuration(model, q)?;
-    check_vector("v", v, model.nv())?;
-    check_vector("v_r", v_r, model.nv())?;
-    check_vector("a_r", a_r, model.nv())?;
+    check_state(model, q, &[("v", v), ("v_r", v_r), ("a_r", a_r)])?;
     let ws = &mut data.dynamics;
     reference_pass(model, ws, q, v, v_r, a_r);
     project_slotine_li(model, ws);

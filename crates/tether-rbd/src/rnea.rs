@@ -19,7 +19,7 @@ use nalgebra::{DVector, Vector6};
 
 use crate::data::Data;
 use crate::kinematics::{add_joint_force, joint_motion, local_placement};
-use crate::model::{check_configuration, check_vector, Model};
+use crate::model::{check_state, Model};
 use crate::spatial::{force_cross, motion_cross};
 use crate::RbdError;
 
@@ -146,9 +146,7 @@ pub(crate) fn check_inputs(
     f_ext: Option<&[Vector6<f64>]>,
 ) -> Result<(), RbdError> {
     data.check_fits(model)?;
-    check_configuration(model, q)?;
-    check_vector("v", v, model.nv)?;
-    check_vector("a", a, model.nv)?;
+    check_state(model, q, &[("v", v), ("a", a)])?;
     match f_ext {
         Some(f_ext) => check_external_forces(model, f_ext),
         None => Ok(()),
