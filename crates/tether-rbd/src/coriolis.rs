@@ -178,22 +178,11 @@ fn stack(lin: &Vector3<f64>, ang: &Vector3<f64>) -> Vector6<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::spatial::{force_cross, Inertia};
+    use crate::spatial::{force_cross, motion_cross_matrix, Inertia};
     use nalgebra::Matrix6;
 
     fn sample(seed: f64) -> Vector6<f64> {
         Vector6::from_fn(|k, _| ((k as f64 + 1.0) * seed).sin())
-    }
-
-    /// `V ×` as a matrix.
-    fn motion_cross_matrix(m: &Vector6<f64>) -> Matrix6<f64> {
-        let mut out = Matrix6::zeros();
-        for k in 0..6 {
-            let mut e = Vector6::zeros();
-            e[k] = 1.0;
-            out.set_column(k, &motion_cross(m, &e));
-        }
-        out
     }
 
     /// `f ×̄` as a matrix: `(f ×̄) m = m ×* f`.

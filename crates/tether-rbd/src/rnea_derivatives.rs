@@ -470,18 +470,8 @@ pub fn rnea_derivatives_with_external_forces<'d>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::spatial::{Inertia, Se3};
-    use nalgebra::{Isometry3, Matrix6, Translation3, UnitQuaternion};
-
-    fn motion_matrix(m: &Vector6<f64>) -> Matrix6<f64> {
-        let mut x = Matrix6::zeros();
-        for k in 0..6 {
-            let mut e = Vector6::zeros();
-            e[k] = 1.0;
-            x.set_column(k, &motion_cross(m, &e));
-        }
-        x
-    }
+    use crate::spatial::{motion_cross_matrix, Inertia, Se3};
+    use nalgebra::{Isometry3, Translation3, UnitQuaternion};
 
     #[test]
     fn velocity_derivative_blocks_equal_the_six_by_six_form() {
@@ -499,7 +489,7 @@ mod tests {
         let p = y.apply(&vel);
         let ym = y.matrix();
         // B = [v ×*] Y − Y [v ×] + [· ×* p], with [v ×*] = −[v ×]ᵀ
-        let vx = motion_matrix(&vel);
+        let vx = motion_cross_matrix(&vel);
         let mut b = -vx.transpose() * ym - ym * vx;
         for k in 0..6 {
             let mut e = Vector6::zeros();

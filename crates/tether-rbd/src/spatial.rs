@@ -375,6 +375,18 @@ pub fn motion_cross(m1: &Vector6<f64>, m2: &Vector6<f64>) -> Vector6<f64> {
     Vector6::new(lin.x, lin.y, lin.z, ang.x, ang.y, ang.z)
 }
 
+/// `m ×` as a 6×6 matrix, column `k` being `m × e_k` (the dense form the tests compare with).
+#[cfg(test)]
+pub(crate) fn motion_cross_matrix(m: &Vector6<f64>) -> Matrix6<f64> {
+    let mut out = Matrix6::zeros();
+    for k in 0..6 {
+        let mut e = Vector6::zeros();
+        e[k] = 1.0;
+        out.set_column(k, &motion_cross(m, &e));
+    }
+    out
+}
+
 /// Spatial force cross product `m ×* f` (RBDA eq. 2.32, linear-first).
 #[inline(always)]
 pub fn force_cross(m: &Vector6<f64>, f: &Vector6<f64>) -> Vector6<f64> {
