@@ -30,24 +30,13 @@ const NPARAM: usize = 120;
 
 #[path = "support/bundled.rs"]
 mod bundled;
-use bundled::{MIMIC_ARM, PANDA, PEDESTAL, PUMA};
+use bundled::case_model;
 
 #[path = "support/random_tree.rs"]
 mod random_tree;
 use random_tree::Params;
 
-/// Which model a case runs on: 0–3 random trees (free flyer × mimic), 4 PUMA 560, 5 Panda,
-/// 6 PUMA on a free-flying pedestal, 7 the mimic arm.
-fn case_model(which: u8, p: &[f64]) -> Model {
-    match which {
-        0..=3 => random_tree::random_tree(p, which & 1 == 1, which & 2 == 2, false),
-        4 => PUMA.clone(),
-        5 => PANDA.clone(),
-        6 => PEDESTAL.clone(),
-        _ => MIMIC_ARM.clone(),
-    }
-}
-
+/// Every model of [`case_model`].
 fn case() -> impl Strategy<Value = (u8, Vec<f64>)> {
     (0u8..8, prop::collection::vec(-1.0f64..1.0, NPARAM))
 }

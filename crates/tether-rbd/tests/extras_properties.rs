@@ -33,22 +33,13 @@ const NPARAM: usize = 120;
 
 #[path = "support/bundled.rs"]
 mod bundled;
-use bundled::{PANDA, PUMA};
+use bundled::{case_model, PANDA, PUMA};
 
 #[path = "support/random_tree.rs"]
 mod random_tree;
 
 fn random_tree(p: &[f64], free_flyer: bool, mimic: bool) -> Model {
     random_tree::random_tree(p, free_flyer, mimic, false)
-}
-
-/// Which model a case runs on: 0–3 random trees (free flyer × mimic), 4 PUMA 560, 5 Panda.
-fn case_model(which: u8, p: &[f64]) -> Model {
-    match which {
-        0..=3 => random_tree(p, which & 1 == 1, which & 2 == 2),
-        4 => PUMA.clone(),
-        _ => PANDA.clone(),
-    }
 }
 
 fn has_free_flyer(model: &Model) -> bool {
@@ -61,6 +52,7 @@ fn random_state(model: &Model, p: &[f64]) -> (Vec<f64>, Vec<f64>, Vec<f64>, Vec<
     (q, v, a, b)
 }
 
+/// The models 0–5 of [`case_model`]: the random trees, the PUMA 560 and the Panda.
 fn case() -> impl Strategy<Value = (u8, Vec<f64>)> {
     (0u8..6, prop::collection::vec(-1.0f64..1.0, NPARAM))
 }
