@@ -484,12 +484,8 @@ fn ggl<S: MechanicalSystem + Clone>(
     let (mut y, mut yp) = (vec![0.0; 2 * (n + m)], vec![0.0; 2 * (n + m)]);
     dae.consistent_derivative(0.0, q, v, &mut y, &mut yp)
         .unwrap();
-    let mut recorder = StepRecorder::new(system, false);
-    let sol = BdfDae::new(dae_options(1e-8, 2 * n, 2 * (n + m)))
-        .unwrap()
-        .solve_with_projection(&mut dae, 0.0, &y, &yp, &output_times(t_end), &mut recorder)
-        .unwrap();
-    (sol, recorder)
+    let bdf = BdfDae::new(dae_options(1e-8, 2 * n, 2 * (n + m))).unwrap();
+    recorded_dae_run(bdf, &mut dae, (&y, &yp), system, t_end)
 }
 
 /// ODASSL at rtol = atol = 1e-8 from the consistent `(q, v)` to `t_end`, with finite-difference
@@ -504,14 +500,26 @@ fn odassl<S: MechanicalSystem + Clone>(
     let (mut y, mut yp) = (vec![0.0; 2 * n], vec![0.0; 2 * n]);
     dae.consistent_derivative(0.0, q, v, &mut y, &mut yp)
         .unwrap();
-    let mut recorder = StepRecorder::new(system, false);
     let options = OdasslOptions {
         bdf: BdfOptions::with_tolerances(1e-8, 1e-8),
         ..Default::default()
     };
-    let sol = Odassl::new(options)
-        .unwrap()
-        .solve_with_projection(&mut dae, 0.0, &y, &yp, &output_times(t_end), &mut recorder)
+    let odassl = Odassl::new(options).unwrap();
+    recorded_dae_run(odassl, &mut dae, (&y, &yp), system, t_end)
+}
+
+/// `integrator` on the formulation `dae` of `system` from `(y, y')` to `t_end`, outputs every
+/// [`SAMPLE`]: the solution and the recorded step residuals.
+fn recorded_dae_run<S: MechanicalSystem + Clone, D>(
+    mut integrator: impl DaeIntegrator<D>,
+    dae: &mut D,
+    (y, yp): (&[f64], &[f64]),
+    system: &S,
+    t_end: f64,
+) -> (Solution, StepRecorder<S>) {
+    let mut recorder = StepRecorder::new(system, false);
+    let sol = integrator
+        .solve_with_projection(dae, 0.0, y, yp, &output_times(t_end), &mut recorder)
         .unwrap();
     (sol, recorder)
 }
