@@ -43,12 +43,12 @@ use crate::aba::aba_pass;
 use crate::cholesky::{factor_in_place, inverse_from_factor};
 use crate::data::Data;
 use crate::derivatives_workspace::DerivativesWorkspace;
-use crate::model::{check_configuration, check_vector, Model};
+use crate::model::{check_state, Model};
 use crate::rnea_derivatives::{
     body_dynamics, body_kinematics, check_derivative_buffers, derivatives_backward,
     derivatives_forward,
 };
-use crate::spatial::{force_cross, motion_cross, Se3};
+use crate::spatial::{force_cross, motion_cross};
 use crate::RbdError;
 
 /// `out = −a · b` (all nv × nv, column-major). The entries of `b` between joints on different
@@ -130,10 +130,7 @@ fn aba_sweep_into(
 ) -> Result<(), RbdError> {
     let nb = model.parents.len() - 1;
     let nv = model.nv;
-    let g = model.gravity;
-    ws.o[0] = Se3::identity();
-    ws.ov[0] = Vector6::zeros();
-    ws.oa[0] = Vector6::new(-g.x, -g.y, -g.z, 0.0, 0.0, 0.0);
+    ws.start_forward_pass(&model.gravity);
     let mut col = 0;
     for i in 1..=nb {
         let vj = body_kinematics(model, ws, i, col, q, v);
@@ -289,9 +286,7 @@ pub fn aba_derivatives<'d>(
 ) -> Result<AbaDerivatives<'d>, RbdError> {
     data.check_fits(model)?;
     check_derivative_buffers(model, data)?;
-    check_configuration(model, q)?;
-    check_vector("v", v, model.nv)?;
-    check_vector("tau", tau, model.nv)?;
+    check_state(model, q, &[("v", v), ("tau", tau)])?;
     if model.has_mimic {
         aba_pass(model, data, q, v, tau)?;
         data.prepare_mass_matrix(model);

@@ -45,7 +45,7 @@ use crate::branch_zeros::put;
 use crate::data::Data;
 use crate::dynamics_workspace::{column_scale, world_subspace, DynamicsWorkspace};
 use crate::kinematics::local_placement;
-use crate::model::{check_configuration, check_vector, Model};
+use crate::model::{check_state, Model};
 use crate::spatial::{motion_cross, OriginInertia, Se3};
 use crate::RbdError;
 
@@ -62,8 +62,7 @@ pub fn coriolis_matrix<'d>(
     v: &[f64],
 ) -> Result<&'d DMatrix<f64>, RbdError> {
     data.check_fits(model)?;
-    check_configuration(model, q)?;
-    check_vector("v", v, model.nv())?;
+    check_state(model, q, &[("v", v)])?;
     let ws = &mut data.dynamics;
     forward_pass(model, ws, q, v);
     backward_pass(model, ws);
@@ -179,22 +178,11 @@ fn stack(lin: &Vector3<f64>, ang: &Vector3<f64>) -> Vector6<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::spatial::{force_cross, Inertia};
+    use crate::spatial::{force_cross, motion_cross_matrix, Inertia};
     use nalgebra::Matrix6;
 
     fn sample(seed: f64) -> Vector6<f64> {
         Vector6::from_fn(|k, _| ((k as f64 + 1.0) * seed).sin())
-    }
-
-    /// `V ×` as a matrix.
-    fn motion_cross_matrix(m: &Vector6<f64>) -> Matrix6<f64> {
-        let mut out = Matrix6::zeros();
-        for k in 0..6 {
-            let mut e = Vector6::zeros();
-            e[k] = 1.0;
-            out.set_column(k, &motion_cross(m, &e));
-        }
-        out
     }
 
     /// `f ×̄` as a matrix: `(f ×̄) m = m ×* f`.

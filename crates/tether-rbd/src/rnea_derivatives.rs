@@ -57,7 +57,7 @@ use crate::data::Data;
 use crate::derivatives_workspace::DerivativesWorkspace;
 use crate::model::Model;
 use crate::rnea::check_inputs;
-use crate::spatial::{force_cross, motion_cross, OriginInertia, Se3};
+use crate::spatial::{force_cross, motion_cross, OriginInertia};
 use crate::world_placement::{joint_sin_cos, world_placement_sc};
 use crate::RbdError;
 
@@ -232,11 +232,8 @@ pub(crate) fn derivatives_forward(
     a: &[f64],
     f_ext: Option<&[Vector6<f64>]>,
 ) {
-    let g = model.gravity;
     let nb = model.parents.len() - 1;
-    ws.o[0] = Se3::identity();
-    ws.ov[0] = Vector6::zeros();
-    ws.oa[0] = Vector6::new(-g.x, -g.y, -g.z, 0.0, 0.0, 0.0);
+    ws.start_forward_pass(&model.gravity);
     let mut col = 0;
     for i in 1..=nb {
         let vj = body_kinematics(model, ws, i, col, q, v);
@@ -473,18 +470,8 @@ pub fn rnea_derivatives_with_external_forces<'d>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::spatial::Inertia;
-    use nalgebra::{Isometry3, Matrix6, Translation3, UnitQuaternion};
-
-    fn motion_matrix(m: &Vector6<f64>) -> Matrix6<f64> {
-        let mut x = Matrix6::zeros();
-        for k in 0..6 {
-            let mut e = Vector6::zeros();
-            e[k] = 1.0;
-            x.set_column(k, &motion_cross(m, &e));
-        }
-        x
-    }
+    use crate::spatial::{motion_cross_matrix, Inertia, Se3};
+    use nalgebra::{Isometry3, Translation3, UnitQuaternion};
 
     #[test]
     fn velocity_derivative_blocks_equal_the_six_by_six_form() {
@@ -502,7 +489,7 @@ mod tests {
         let p = y.apply(&vel);
         let ym = y.matrix();
         // B = [v ×*] Y − Y [v ×] + [· ×* p], with [v ×*] = −[v ×]ᵀ
-        let vx = motion_matrix(&vel);
+        let vx = motion_cross_matrix(&vel);
         let mut b = -vx.transpose() * ym - ym * vx;
         for k in 0..6 {
             let mut e = Vector6::zeros();
