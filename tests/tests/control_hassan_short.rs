@@ -57,15 +57,31 @@ fn hassan_reproduction_two_seconds() {
         keys(&json),
         [
             "identified_parameters",
+            "identified_parameters_anfis",
+            "identified_parameters_least_squares_noisy",
             "rms_force_error",
             "rms_motion_error",
             "true_parameters"
         ]
     );
     for k in ["rms_motion_error", "rms_force_error"] {
-        assert_eq!(keys(&json[k]), ["identified", "nominal", "true"]);
+        assert_eq!(
+            keys(&json[k]),
+            [
+                "anfis",
+                "identified",
+                "least_squares_noisy",
+                "nominal",
+                "true"
+            ]
+        );
     }
-    for k in ["true_parameters", "identified_parameters"] {
+    for k in [
+        "true_parameters",
+        "identified_parameters",
+        "identified_parameters_anfis",
+        "identified_parameters_least_squares_noisy",
+    ] {
         assert_eq!(keys(&json[k]), ["a", "b", "c"]);
     }
     assert!((json["true_parameters"]["a"].as_f64().unwrap() - 5.5).abs() < 1e-12);
@@ -88,6 +104,8 @@ fn hassan_reproduction_two_seconds() {
         "fig4_force_error_identified.svg",
         "errors_compared.svg",
         "tracking_nominal.svg",
+        "fig1_2_errors_identification.svg",
+        "fig3_4_theta_identification.svg",
     ] {
         let svg = std::fs::read_to_string(out.join(name)).unwrap();
         assert!(

@@ -136,4 +136,23 @@ fn hassan_full_twenty_seconds_nominal_rms_errors() {
     );
     assert!(close(o.nominal.rms_force, 1.192), "{}", o.nominal.rms_force);
     assert!(o.exact.rms_motion < 1e-8 && o.exact.rms_force < 1e-8);
+    // Identification from noisy measurements (docs/reproductions/hassan.md): least squares
+    // within 1.3 % (measured), ANFIS a and c within 1.1 %, b 12.5 % off; the ANFIS-corrected run
+    // cuts the nominal errors to 2.5 % (motion) and 3.7 % (force).
+    let rel = |x: f64, t: f64| ((x - t) / t).abs();
+    let (ls, an, t) = (o.identified_noisy, o.anfis.identified, o.truth);
+    println!("noisy: least squares {ls:?}, ANFIS {an:?}");
+    assert!(rel(ls.a, t.a) < 0.02 && rel(ls.b, t.b) < 0.02 && rel(ls.c, t.c) < 0.02);
+    assert!(
+        rel(an.a, t.a) < 0.02 && rel(an.c, t.c) < 0.02 && rel(an.b, t.b) < 0.2,
+        "{an:?}"
+    );
+    let anfis = o.anfis_run.as_ref().expect("ANFIS parameters are physical");
+    println!(
+        "ANFIS run: RMS motion {:.3e}, force {:.3e}",
+        anfis.rms_motion, anfis.rms_force
+    );
+    assert!(anfis.rms_motion < 0.05 * o.nominal.rms_motion);
+    assert!(anfis.rms_force < 0.05 * o.nominal.rms_force);
+    assert!(o.identified_noisy_run.rms_motion < anfis.rms_motion);
 }

@@ -22,6 +22,7 @@
 //! Bad options, a model that fails to load, a failed simulation or identification, unwritable
 //! output: the message.
 
+pub mod anfis;
 pub mod plots;
 pub mod report;
 
@@ -142,6 +143,14 @@ pub struct Outcome {
     pub regressor_check: (f64, f64),
     /// Integrator work (steps, f evaluations) of the three runs.
     pub work: [(usize, usize); 3],
+    /// Least squares from the noisy measurements of the nominal run.
+    pub identified_noisy: ArmParameters,
+    /// Metrics of the run with `identified_noisy`.
+    pub identified_noisy_run: RunMetrics,
+    /// The ANFIS identification from the same measurements.
+    pub anfis: anfis::AnfisOutcome,
+    /// Metrics of the run with the ANFIS parameters, or why there is none.
+    pub anfis_run: Result<RunMetrics, String>,
     /// Files written.
     pub files: Vec<PathBuf>,
 }
@@ -286,6 +295,13 @@ pub fn reproduce(options: &Options) -> Result<Outcome, String> {
         identify(&nominal_log, AccelerationSource::Logged).map_err(|e| e.to_string())?;
     let (true_log, w1) = run(truth)?;
     let (identified_log, w2) = run(identified)?;
+    // Least squares and ANFIS side by side on noisy measurements of the nominal run.
+    let measured = anfis::measured(&nominal_log, 7)?;
+    let identified_noisy =
+        identify(&measured, AccelerationSource::CentralDifference).map_err(|e| e.to_string())?;
+    let (noisy_log, _) = run(identified_noisy)?;
+    let anfis_outcome = anfis::identify(&base, &sim, &measured)?;
+    let anfis_log = run(anfis_outcome.identified);
     let regressor_check = regressor_check(&base, &truth, &nominal_log)?;
 
     let mut files = Vec::new();
@@ -296,6 +312,19 @@ pub fn reproduce(options: &Options) -> Result<Outcome, String> {
     for (name, svg) in plots::figures(&nominal_log, &true_log, &identified_log)? {
         write(out, &name, &svg, &mut files)?;
     }
+    let anfis_ok = anfis_log.as_ref().ok().map(|(l, _)| l);
+    for (name, svg) in plots::identification_figures(&nominal_log, &noisy_log, anfis_ok)? {
+        write(out, &name, &svg, &mut files)?;
+    }
+    write_csv(
+        out,
+        "identified_least_squares_noisy.csv",
+        &noisy_log,
+        &mut files,
+    )?;
+    if let Some(log) = anfis_ok {
+        write_csv(out, "identified_anfis.csv", log, &mut files)?;
+    }
     let outcome = Outcome {
         truth,
         identified,
@@ -305,21 +334,41 @@ pub fn reproduce(options: &Options) -> Result<Outcome, String> {
         identified_run: metrics(&identified_log)?,
         regressor_check,
         work: [w0, w1, w2],
+        identified_noisy,
+        identified_noisy_run: metrics(&noisy_log)?,
+        anfis: anfis_outcome,
+        anfis_run: match &anfis_log {
+            Ok((log, _)) => metrics(log),
+            Err(e) => Err(e.clone()),
+        },
         files: Vec::new(),
     };
+    let anfis_rms = |f: fn(&RunMetrics) -> f64| outcome.anfis_run.as_ref().map(f).ok();
     let summary = serde_json::json!({
         "rms_motion_error": {
             "nominal": outcome.nominal.rms_motion,
             "true": outcome.exact.rms_motion,
             "identified": outcome.identified_run.rms_motion,
+            "least_squares_noisy": outcome.identified_noisy_run.rms_motion,
+            "anfis": anfis_rms(|m| m.rms_motion),
         },
         "rms_force_error": {
             "nominal": outcome.nominal.rms_force,
             "true": outcome.exact.rms_force,
             "identified": outcome.identified_run.rms_force,
+            "least_squares_noisy": outcome.identified_noisy_run.rms_force,
+            "anfis": anfis_rms(|m| m.rms_force),
         },
         "true_parameters": {"a": truth.a, "b": truth.b, "c": truth.c},
         "identified_parameters": {"a": identified.a, "b": identified.b, "c": identified.c},
+        "identified_parameters_least_squares_noisy": {
+            "a": identified_noisy.a, "b": identified_noisy.b, "c": identified_noisy.c,
+        },
+        "identified_parameters_anfis": {
+            "a": outcome.anfis.identified.a,
+            "b": outcome.anfis.identified.b,
+            "c": outcome.anfis.identified.c,
+        },
     });
     let json = serde_json::to_string_pretty(&summary).map_err(|e| e.to_string())?;
     write(out, "summary.json", &json, &mut files)?;

@@ -128,3 +128,68 @@ pub fn figures(
     ));
     Ok(out)
 }
+
+/// The figures of the identification from noisy measurements: the paper's Figs 1–2 (motion
+/// and force errors without and with the identified parameters overlaid) and Figs 3–4 (θ₁d
+/// against θ₁ before and after identification), least squares and ANFIS side by side.
+/// `anfis` is `None` when the networks' parameters are not physical (no run).
+///
+/// # Errors
+/// A missing log column.
+pub fn identification_figures(
+    nominal: &SimulationLog,
+    least_squares: &SimulationLog,
+    anfis: Option<&SimulationLog>,
+) -> Result<Vec<(String, String)>, String> {
+    let runs: Vec<(&SimulationLog, &str)> = [
+        Some((nominal, "nominal (before)")),
+        Some((least_squares, "least squares")),
+        anfis.map(|l| (l, "ANFIS")),
+    ]
+    .into_iter()
+    .flatten()
+    .collect();
+    let overlay = |column: &str, title: &str, unit: &str| -> Result<Panel, String> {
+        let series = runs
+            .iter()
+            .map(|(log, label)| series(log, column, label))
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok(panel(title, unit, series))
+    };
+    let errors = figure(
+        "Figs 1–2: tracking errors without and with the identified parameters (noisy measurements)",
+        &[
+            overlay("motion_error_joint1", "motion error θ₁d − θ₁", "rad")?,
+            overlay("force_error0", "force error λ_d − λ", "N/m")?,
+        ],
+    );
+    let desired = |log: &SimulationLog| -> Result<Series, String> {
+        Ok(Series {
+            label: "θ₁d".to_string(),
+            points: log
+                .t
+                .iter()
+                .zip(log.column("motion_error_joint1").ok_or("no motion error")?)
+                .zip(log.column("q_joint1").ok_or("no q_joint1")?)
+                .map(|((t, e), q)| (*t, q + e))
+                .collect(),
+            markers: false,
+        })
+    };
+    let mut panels = Vec::new();
+    for (log, label) in &runs {
+        panels.push(panel(
+            &format!("θ₁ and θ₁d, {label}"),
+            "rad",
+            vec![series(log, "q_joint1", "θ₁")?, desired(log)?],
+        ));
+    }
+    let theta = figure(
+        "Figs 3–4: desired and actual θ₁ before and after identification",
+        &panels,
+    );
+    Ok(vec![
+        ("fig1_2_errors_identification.svg".to_string(), errors),
+        ("fig3_4_theta_identification.svg".to_string(), theta),
+    ])
+}

@@ -71,7 +71,66 @@ pub fn markdown(options: &Options, o: &Outcome) -> String {
     let _ = writeln!(s, "- The independent simulation of docs/theory/hassan.md with the nominal parameters: RMS motion error ≈ {SPEC_RMS_MOTION} rad and RMS force error ≈ {SPEC_RMS_FORCE} (λ units). Here: {:.4} rad ({dm:+.1} %) and {:.3} N/m ({df:+.1} %), i.e. {:.3} N of normal force.", o.nominal.rms_motion, o.nominal.rms_force, 2.0 * RADIUS * o.nominal.rms_force);
     let _ = writeln!(s, "- With the true parameters both errors vanish, as the error equations H2.41–H2.42 predict from a start on the desired motion: {:.1e} rad and {:.1e} N/m (integration tolerance level).", o.exact.rms_motion, o.exact.rms_force);
     let _ = writeln!(s, "- With the identified parameters: {:.1e} rad and {:.1e} N/m; the residual comes from the central-difference accelerations of the identification data.", o.identified_run.rms_motion, o.identified_run.rms_force);
-    let _ = writeln!(s, "- The paper's figures 1–2 plot the motion and force errors with and without identification and its figures 3–4 the motion before and after; here figs. 1–2 are the errors of the nominal run, figs. 3–4 those of the identified run, tracking_nominal.svg the motion of the nominal run and errors_compared.svg all three runs; as docs/theory/hassan.md records, the paper's axes do not match a simulation of the stated law and values, so they are not a numeric target; the paper identifies with ANFIS networks, here with least squares on the regressor (ANFIS is not implemented).");
-    let _ = writeln!(s, "\n## Files\n\n`nominal.csv`, `true.csv`, `identified.csv` (all logged signals); figures `fig1_motion_error_nominal.svg`, `fig2_force_error_nominal.svg`, `fig3_motion_error_identified.svg`, `fig4_force_error_identified.svg`, `errors_compared.svg`, `tracking_nominal.svg`; `summary.json`.");
+    let _ = writeln!(s, "- The paper's figures 1–2 plot the motion and force errors with and without identification and its figures 3–4 the motion before and after; here figs. 1–2 are the errors of the nominal run, figs. 3–4 those of the identified run, tracking_nominal.svg the motion of the nominal run and errors_compared.svg all three runs; the identification from noisy measurements (below) has its own fig1_2_errors_identification.svg and fig3_4_theta_identification.svg with least squares and ANFIS overlaid; as docs/theory/hassan.md records, the paper's axes do not match a simulation of the stated law and values, so they are not a numeric target.");
+    anfis_section(&mut s, o);
+    let _ = writeln!(s, "\n## Files\n\n`nominal.csv`, `true.csv`, `identified.csv`, `identified_least_squares_noisy.csv`, `identified_anfis.csv` (when the ANFIS parameters are physical; all logged signals); figures `fig1_motion_error_nominal.svg`, `fig2_force_error_nominal.svg`, `fig3_motion_error_identified.svg`, `fig4_force_error_identified.svg`, `errors_compared.svg`, `tracking_nominal.svg`, `fig1_2_errors_identification.svg`, `fig3_4_theta_identification.svg`; `summary.json`.");
     s
+}
+
+/// Least squares and ANFIS from noisy measurements, side by side.
+fn anfis_section(s: &mut String, o: &Outcome) {
+    use super::anfis::{FACTORS, NOISE};
+    let _ = writeln!(
+        s,
+        "\n## Identification from noisy measurements: least squares and ANFIS\n"
+    );
+    let _ = writeln!(s, "Measurements of the nominal run with Gaussian noise (seeded): σ_q = {:.0e} rad, σ_q̇ = {:.0e} rad/s, σ_τ = {} N·m, σ_λ = {} N/m; the motion and force errors recomputed from the noisy θ₁, θ̇₁, λ.\n", NOISE.q, NOISE.v, NOISE.tau, NOISE.lambda);
+    let _ = writeln!(
+        s,
+        "- Least squares (θ̈ by central differences of the noisy velocities): {}.",
+        params(&o.identified_noisy)
+    );
+    let a = &o.anfis;
+    let _ = writeln!(s, "- ANFIS (Jang 1993; three networks of 2 inputs, 3 Gaussian functions each, 9 rules, 100 epochs of the hybrid rule): inputs the motion error equation `ë + K_D ė + K_P e` and the force error equation `(1 + K_λ) e_λ + K_I ∫e_λ` (zero with exact parameters, H2.41–H2.42) projected over the run on the constant (networks â, ĉ: gravity terms) or on θ̈₁d (network b̂: b multiplies θ̈₁ only); trained on {} closed-loop runs of plants with a, b, c at the nominal values times every combination of {:?}, same duration and noise. Training RMS a {:.3e}, b {:.3e}, c {:.3e}. Identified: {}.", a.training_runs, FACTORS, a.training_rms[0], a.training_rms[1], a.training_rms[2], params(&a.identified));
+    for (p, name) in ["â", "b̂", "ĉ"].iter().enumerate() {
+        let r = a.feature_range[p];
+        let _ = writeln!(s, "  - network {name}: training features {:.3e}…{:.3e} and {:.3e}…{:.3e}; the measured run's {:.4e}, {:.4e}.", r[0].0, r[0].1, r[1].0, r[1].1, a.features[p][0], a.features[p][1]);
+    }
+    let rel = |p: &ArmParameters| {
+        let (t, e) = (o.truth.to_array(), p.to_array());
+        (0..3)
+            .map(|i| ((e[i] - t[i]) / t[i]).abs())
+            .fold(0.0f64, f64::max)
+    };
+    let _ = writeln!(
+        s,
+        "- Largest relative parameter error: least squares {:.2e}, ANFIS {:.2e}.\n",
+        rel(&o.identified_noisy),
+        rel(&a.identified)
+    );
+    let _ = writeln!(s, "| controller model | RMS e (rad) | RMS e_λ (N/m) |");
+    let _ = writeln!(s, "|---|---|---|");
+    let _ = writeln!(
+        s,
+        "| nominal | {:.3e} | {:.3e} |",
+        o.nominal.rms_motion, o.nominal.rms_force
+    );
+    let _ = writeln!(
+        s,
+        "| least squares, noisy | {:.3e} | {:.3e} |",
+        o.identified_noisy_run.rms_motion, o.identified_noisy_run.rms_force
+    );
+    match &o.anfis_run {
+        Ok(m) => {
+            let _ = writeln!(
+                s,
+                "| ANFIS, noisy | {:.3e} | {:.3e} |",
+                m.rms_motion, m.rms_force
+            );
+        }
+        Err(e) => {
+            let _ = writeln!(s, "| ANFIS, noisy | no run: {e} | |");
+        }
+    }
+    let _ = writeln!(s, "\nEach network maps two projections to its parameter over the training set; the table shows what that gives at the measured run. Least squares uses the regressor of the dynamics, which ANFIS does not know.");
 }
