@@ -79,11 +79,7 @@ impl ForceNoise {
         match self {
             ForceNoise::None => 0.0,
             ForceNoise::Uniform { bound } => bound * (2.0 * rng.uniform() - 1.0),
-            ForceNoise::Gaussian { std_dev } => {
-                let u1 = 1.0 - rng.uniform(); // (0, 1]
-                let u2 = rng.uniform();
-                std_dev * (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
-            }
+            ForceNoise::Gaussian { std_dev } => std_dev * rng.gaussian(),
         }
     }
 }

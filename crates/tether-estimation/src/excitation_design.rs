@@ -17,7 +17,6 @@ use tether_rbd::{rnea, BodyId, Data, JointKind, Model};
 use crate::base::BaseParameters;
 use crate::error::{check_len, EstimationError};
 use crate::excitation::FourierTrajectory;
-use crate::measurement::gaussian;
 
 /// Limits and search settings of [`optimise_excitation`].
 #[derive(Debug, Clone, PartialEq)]
@@ -139,7 +138,7 @@ pub fn optimise_excitation(
         let mut candidate = best.clone();
         for row in candidate.sine.iter_mut().chain(candidate.cosine.iter_mut()) {
             for c in row.iter_mut() {
-                *c += step * gaussian(&mut rng);
+                *c += step * rng.gaussian();
             }
         }
         evaluations += 1;

@@ -150,7 +150,7 @@ impl MeasurementModel {
                 .collect();
             let taum: Vec<f64> = tau[j]
                 .iter()
-                .map(|&x| x + self.torque_sigma[j] * gaussian(&mut rng))
+                .map(|&x| x + self.torque_sigma[j] * rng.gaussian())
                 .collect();
             let qf = filtfilt(coefficients, &qm, pad);
             let (v, a) = differences(&qf, dt);
@@ -161,13 +161,6 @@ impl MeasurementModel {
         }
         Ok(out)
     }
-}
-
-/// N(0, 1) by Box–Muller.
-pub(crate) fn gaussian(rng: &mut SplitMix64) -> f64 {
-    let u1 = 1.0 - rng.uniform();
-    let u2 = rng.uniform();
-    (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
 }
 
 /// Forward–backward filtering with `pad` samples of odd extension at each end.

@@ -184,10 +184,7 @@ fn least_squares_recover_the_base_parameters_and_their_standard_deviations_are_h
         let t: Vec<f64> = tau
             .iter()
             .zip(&sigma)
-            .map(|(x, s)| {
-                let (u1, u2) = (1.0 - rng.uniform(), rng.uniform());
-                x + s * (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
-            })
+            .map(|(x, s)| x + s * rng.gaussian())
             .collect();
         noisy.push(y, &t).unwrap();
     }

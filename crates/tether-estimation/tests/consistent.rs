@@ -65,10 +65,7 @@ fn experiment(
             .unwrap()
             .iter()
             .zip(sigma)
-            .map(|(t, s)| {
-                let (u1, u2) = (1.0 - rng.uniform(), rng.uniform());
-                t + s * (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
-            })
+            .map(|(t, s)| t + s * rng.gaussian())
             .collect();
         full.push(&y, &tau).unwrap();
         reduced.push(&yb, &tau).unwrap();

@@ -96,8 +96,7 @@ pub fn noisy(log: &SimulationLog, noise: &Noise, seed: u64) -> SimulationLog {
     for (i, x) in out.values.iter_mut().enumerate() {
         let s = sigma[i % width];
         if s > 0.0 {
-            let (u1, u2) = (1.0 - rng.uniform(), rng.uniform());
-            *x += s * (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos();
+            *x += s * rng.gaussian();
         }
     }
     out
