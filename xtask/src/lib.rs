@@ -4,6 +4,7 @@
 //! writes. The binary (`main.rs`) only dispatches.
 
 pub mod reproduce_hassan;
+pub mod reproduce_identification;
 pub mod reproduce_shadpey2005;
 pub mod reproduce_tahboub1991;
 pub mod scenarios;

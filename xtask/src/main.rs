@@ -4,6 +4,7 @@
 //! - `cargo xtask reproduce tahboub1991 [--quick] [--no-coriolis] [--out DIR] [--runs N]`
 //! - `cargo xtask reproduce hassan [--out DIR] [--sampled HZ]`
 //! - `cargo xtask reproduce shadpey2005 [--out DIR]`
+//! - `cargo xtask reproduce identification [--quick] [--out DIR]`
 //! - `cargo xtask bench rbd [--json]`, `cargo xtask bench dae [--json]`
 
 mod bench_dae;
@@ -14,7 +15,7 @@ use std::process::ExitCode;
 
 fn usage() -> ExitCode {
     eprintln!(
-        "usage: cargo xtask reproduce (tahboub1991|hassan|shadpey2005) [options]\n       cargo xtask bench (rbd|dae) [--json]\n(see docs/reproductions/ for the options)"
+        "usage: cargo xtask reproduce (tahboub1991|hassan|shadpey2005|identification) [options]\n       cargo xtask bench (rbd|dae) [--json]\n(see docs/reproductions/ for the options)"
     );
     ExitCode::from(2)
 }
@@ -33,6 +34,7 @@ fn main() -> ExitCode {
         ["reproduce", "tahboub1991", ..] => xtask::reproduce_tahboub1991::run(&args),
         ["reproduce", "hassan", ..] => xtask::reproduce_hassan::run(&args),
         ["reproduce", "shadpey2005", ..] => xtask::reproduce_shadpey2005::run(&args),
+        ["reproduce", "identification", ..] => xtask::reproduce_identification::run(&args),
         _ => return usage(),
     };
     match result {
