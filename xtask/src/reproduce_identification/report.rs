@@ -124,7 +124,7 @@ pub fn markdown(options: &Options, e: &Experiment) -> String {
             sci(&r.body_margins)
         );
     }
-    let _ = writeln!(s, "\nOLS and WLS are lifted to the standard parameters nearest the prior, π = π_prior + S⁺(β̂ − S π_prior) (S the standard-to-base map), before their pseudo-inertias are checked. The consistent estimator's std is the WLS std (not computed for it); its {} iterations took {:.3} s.\n", e.consistent_iterations, e.consistent_s);
+    let _ = writeln!(s, "\nOLS and WLS are lifted to the standard parameters nearest the prior, π = π_prior + S⁺(β̂ − S π_prior) (S the standard-to-base map), and their pseudo-inertias are checked there. The consistent estimator's std is the WLS std (not computed for it); its {} iterations took {:.3} s.\n", e.consistent_iterations, e.consistent_s);
     let bad: Vec<String> = e
         .true_margins
         .iter()
