@@ -8,3 +8,29 @@ pub mod reproduce_identification;
 pub mod reproduce_shadpey2005;
 pub mod reproduce_tahboub1991;
 pub mod scenarios;
+
+/// The commit the reports come from: `` `abc1234` ``, with " with uncommitted changes" when the
+/// tracked files differ from it, or "unknown (git unavailable)".
+pub fn commit_description() -> String {
+    let git = |args: &[&str]| {
+        std::process::Command::new("git")
+            .args(args)
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .output()
+            .ok()
+            .filter(|o| o.status.success())
+            .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
+    };
+    match git(&["rev-parse", "--short", "HEAD"]) {
+        Some(c) => {
+            let dirty = git(&["status", "--porcelain", "--untracked-files=no"])
+                .is_some_and(|s| !s.is_empty());
+            if dirty {
+                format!("`{c}` with uncommitted changes")
+            } else {
+                format!("`{c}`")
+            }
+        }
+        None => "unknown (git unavailable)".to_string(),
+    }
+}

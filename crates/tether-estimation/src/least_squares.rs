@@ -11,10 +11,12 @@
 //!
 //! with σ_j the noise of joint j, given or estimated from the residuals of that joint's rows
 //! (`σ̂_j² = Σ r_k² / (N_j − p N_j / N)`), first of OLS, then of WLS with the σ̂ of the pass
-//! before (three reweighting passes). Solved by QR with column pivoting of the
-//! weighted Φ (faer); `(ΦᵀWΦ)⁻¹ = P R⁻¹ R⁻ᵀ Pᵀ`. A rank below p (relative tolerance 1e−10 on
-//! the diagonal of R) is an error that names the parameters left without excitation, the
-//! columns the pivoting puts last.
+//! before (three reweighting passes). Solved through the normal equations (one matrix product,
+//! Cholesky) while `cond(ΦᵀWᵀWΦ) < 1e12`, otherwise by the thin QR of the weighted Φ (faer,
+//! blocked), `(ΦᵀWΦ)⁻¹ = R⁻¹ R⁻ᵀ`. A rank below p (relative tolerance 1e−10 on the diagonal of the
+//! column-pivoted QR of the small R, which has Φ's rank and column geometry since RᵀR = ΦᵀWᵀWΦ)
+//! is an error that names the parameters left without excitation, the columns the pivoting
+//! puts last.
 
 use faer::linalg::solvers::SolveLstsq;
 use nalgebra::{DMatrix, DVector};
@@ -23,6 +25,9 @@ use crate::error::{check_len, EstimationError};
 
 /// Reweighting passes of WLS with estimated σ.
 const SIGMA_ITERATIONS: usize = 3;
+
+/// Largest condition number of ΦᵀWᵀWΦ solved through the normal equations.
+const NORMAL_EQUATIONS_CONDITION: f64 = 1e12;
 
 /// Relative rank tolerance on the diagonal of R.
 const RANK_TOLERANCE: f64 = 1e-10;
@@ -240,14 +245,37 @@ impl RegressionData {
         let w = |k: usize| weights[k % self.nv];
         let a = faer::Mat::<f64>::from_fn(n, p, |i, j| w(i) * self.rows[i * p + j]);
         let b = faer::Mat::<f64>::from_fn(n, 1, |i, _| w(i) * self.y[i]);
-        let qr = a.col_piv_qr();
+        // Fast path for well-conditioned data: the normal equations ΦᵀWᵀWΦ β = ΦᵀWᵀW y by one
+        // matrix product (faer) and Cholesky, used while cond(ΦᵀWᵀWΦ) < 1e12 (cond Φ < 1e6,
+        // so at least 4 of the 16 digits survive the squaring). Otherwise the thin QR below.
+        let normal = a.transpose() * &a;
+        let rhs = a.transpose() * &b;
+        let an = DMatrix::from_fn(p, p, |i, j| normal[(i, j)]);
+        let eig = an.clone().symmetric_eigenvalues();
+        let (emax, emin) = (eig.max(), eig.min());
+        if emin > 0.0 && emax / emin < NORMAL_EQUATIONS_CONDITION {
+            if let Some(ch) = an.clone().cholesky() {
+                let values = ch.solve(&DVector::from_fn(p, |i, _| rhs[(i, 0)]));
+                let var = ch.inverse().diagonal();
+                let residual = self.residual(&values);
+                return Ok((values, var, (emax / emin).sqrt(), residual));
+            }
+        }
+        // Thin QR of the weighted rows (blocked, unpivoted: the fast path for N ≫ p); the rank
+        // and the unexcited columns from the pivoted QR of the small R, which has the rank and
+        // the column geometry of Φ (RᵀR = ΦᵀWᵀWΦ).
+        let qr = a.qr();
         let r = qr.R();
-        let r00 = r[(0, 0)].abs();
+        let rm = DMatrix::from_fn(p, p, |i, j| if j >= i { r[(i, j)] } else { 0.0 });
+        let small = faer::Mat::<f64>::from_fn(p, p, |i, j| rm[(i, j)]);
+        let pivoted = small.col_piv_qr();
+        let rp = pivoted.R();
+        let r00 = rp[(0, 0)].abs();
         let rank = (0..p)
-            .take_while(|&d| r00 > 0.0 && r[(d, d)].abs() > RANK_TOLERANCE * r00)
+            .take_while(|&d| r00 > 0.0 && rp[(d, d)].abs() > RANK_TOLERANCE * r00)
             .count();
-        let (forward, _) = qr.P().arrays();
         if rank < p {
+            let (forward, _) = pivoted.P().arrays();
             return Err(EstimationError::RankDeficient {
                 rank,
                 columns: p,
@@ -259,8 +287,7 @@ impl RegressionData {
         }
         let x = qr.solve_lstsq(&b);
         let values = DVector::from_fn(p, |i, _| x[(i, 0)]);
-        // R⁻¹ (upper triangular) by back substitution; diag of P R⁻¹ R⁻ᵀ Pᵀ.
-        let rm = DMatrix::from_fn(p, p, |i, j| if j >= i { r[(i, j)] } else { 0.0 });
+        // R⁻¹ (upper triangular) by back substitution; diag (ΦᵀWᵀWΦ)⁻¹ = row norms² of R⁻¹.
         let mut inv = DMatrix::<f64>::zeros(p, p);
         for c in 0..p {
             for i in (0..=c).rev() {
@@ -271,21 +298,24 @@ impl RegressionData {
                 inv[(i, c)] = s / rm[(i, i)];
             }
         }
-        let mut var = DVector::zeros(p);
-        for k in 0..p {
-            var[forward[k]] = inv.row(k).norm_squared();
-        }
+        let var = DVector::from_fn(p, |k, _| inv.row(k).norm_squared());
         let sv = rm.singular_values();
         let cond = sv.max() / sv.min();
-        let residual: Vec<f64> = (0..n)
+        let residual = self.residual(&values);
+        Ok((values, var, cond, residual))
+    }
+
+    /// `Φ β − y`, unweighted.
+    fn residual(&self, values: &DVector<f64>) -> Vec<f64> {
+        let p = self.names.len();
+        (0..self.y.len())
             .map(|i| {
                 (0..p)
                     .map(|j| self.rows[i * p + j] * values[j])
                     .sum::<f64>()
                     - self.y[i]
             })
-            .collect();
-        Ok((values, var, cond, residual))
+            .collect()
     }
 
     fn joint_rms(&self, residual: &[f64]) -> Vec<f64> {

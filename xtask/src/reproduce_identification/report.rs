@@ -9,31 +9,6 @@ use tether_control::SimulationOptions;
 use super::experiment::{Experiment, Run, ESTIMATORS, SEEDS};
 use super::Options;
 
-/// `git rev-parse --short HEAD` and whether the work tree has changes, if git answers.
-fn commit() -> String {
-    let git = |args: &[&str]| {
-        std::process::Command::new("git")
-            .args(args)
-            .current_dir(env!("CARGO_MANIFEST_DIR"))
-            .output()
-            .ok()
-            .filter(|o| o.status.success())
-            .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
-    };
-    match git(&["rev-parse", "--short", "HEAD"]) {
-        Some(c) => {
-            let dirty = git(&["status", "--porcelain", "--untracked-files=no"])
-                .is_some_and(|s| !s.is_empty());
-            if dirty {
-                format!("`{c}` with uncommitted changes")
-            } else {
-                format!("`{c}`")
-            }
-        }
-        None => "unknown (git unavailable)".to_string(),
-    }
-}
-
 fn vector(x: &[f64], digits: usize) -> String {
     let v: Vec<String> = x.iter().map(|v| format!("{v:.digits$}")).collect();
     format!("[{}]", v.join(", "))
@@ -77,7 +52,7 @@ pub fn markdown(options: &Options, e: &Experiment) -> String {
         "Command: `{}`{}. Commit: {}. Built with{} debug assertions. Every number below comes from this run (docs/reproductions/identification.md explains each).\n",
         options.command,
         if options.quick { " (quick: fewer optimiser iterations and timing repeats)" } else { "" },
-        commit(),
+        crate::commit_description(),
         if cfg!(debug_assertions) { "" } else { "out" },
     );
 
@@ -145,7 +120,7 @@ pub fn markdown(options: &Options, e: &Experiment) -> String {
     let _ = writeln!(s, "The std are those of the least-squares formulas for white noise. The residuals here are the filtered noise (20 Hz of the 500 Hz band: strongly correlated from sample to sample) plus what the model does not have (the friction band, the ZOH staircase, sign q̇ of the filtered velocity near reversals), so the std understate the scatter: mean ((β̂ − β)/std)² above 1 measures by how much (its square root is the factor).\n");
     let t = &e.timing;
     let _ = writeln!(s, "## Speed\n");
-    let _ = writeln!(s, "Building the stacked base regressor of {} samples ({} rows × {} columns: standard regressor, column selection, push) and solving WLS with σ given (one pivoted QR, standard deviations): median of {} repeats in this process, **{:.1} ms** (build {:.1} ms, solve {:.1} ms; goal under 50 ms). WLS with σ estimated (OLS, three reweighting passes, final solve): {:.1} ms. The samples are the measured identification samples, cycled.\n", t.samples, 6 * t.samples, e.base.count(), t.repeats, t.total_ms, t.build_ms, t.solve_ms, t.solve_estimated_sigma_ms);
+    let _ = writeln!(s, "Building the stacked base regressor of {} samples ({} rows × {} columns: standard regressor, column selection, push) and solving WLS with σ given (`RegressionData::weighted`: the normal equations by one matrix product and Cholesky, as the condition number is far below 1e6; the standard deviations): median of {} repeats in this process, **{:.1} ms** (build {:.1} ms, solve {:.1} ms; goal under 50 ms). WLS with σ estimated (OLS, three reweighting passes, final solve): {:.1} ms. The samples are the measured identification samples, cycled.\n", t.samples, 6 * t.samples, e.base.count(), t.repeats, t.total_ms, t.build_ms, t.solve_ms, t.solve_estimated_sigma_ms);
 
     let _ = writeln!(s, "## Files\n");
     let _ = writeln!(s, "- `validation_torques.svg`, `validation_torques.csv`: measured and predicted torques on the validation trajectory (every 10th sample).");

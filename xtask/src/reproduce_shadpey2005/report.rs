@@ -11,31 +11,6 @@ use super::runs::{self, Run};
 use super::timing::{BATCHES, CALLS, STATES};
 use super::{Options, Outcome};
 
-/// `git rev-parse --short HEAD` and whether the work tree has changes, if git answers.
-fn commit() -> String {
-    let git = |args: &[&str]| {
-        std::process::Command::new("git")
-            .args(args)
-            .current_dir(env!("CARGO_MANIFEST_DIR"))
-            .output()
-            .ok()
-            .filter(|o| o.status.success())
-            .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
-    };
-    match git(&["rev-parse", "--short", "HEAD"]) {
-        Some(c) => {
-            let dirty = git(&["status", "--porcelain", "--untracked-files=no"])
-                .is_some_and(|s| !s.is_empty());
-            if dirty {
-                format!("`{c}` with uncommitted changes")
-            } else {
-                format!("`{c}`")
-            }
-        }
-        None => "unknown (git unavailable)".to_string(),
-    }
-}
-
 /// The current UTC time as `YYYY-MM-DD HH:MM:SS UTC`.
 fn utc_now() -> String {
     let secs = std::time::SystemTime::now()
@@ -109,7 +84,7 @@ pub fn markdown(options: &Options, o: &Outcome) -> String {
         s,
         "Command: `{}`; commit {}; {}; built with{} debug assertions. Every run: Dormand–Prince 5(4) at rtol {:e}, atol {:e} (tether-control's closed loop), log at {} Hz, v(0) = 0; counts are accepted steps / rejected steps / right-hand-side evaluations (`ClosedLoop::stats()`), deterministic; wall times are of this machine and this run. Definitions of the metrics: docs/reproductions/shadpey2005.md.\n",
         options.command,
-        commit(),
+        crate::commit_description(),
         utc_now(),
         if cfg!(debug_assertions) { "" } else { "out" },
         tol.rtol,
