@@ -34,3 +34,28 @@ pub fn commit_description() -> String {
         None => "unknown (git unavailable)".to_string(),
     }
 }
+
+/// Writes `text` to `out/name` and records the path in `files`.
+///
+/// # Errors
+/// The file system's message with the path.
+pub fn write_output(
+    out: &std::path::Path,
+    name: &str,
+    text: &str,
+    files: &mut Vec<std::path::PathBuf>,
+) -> Result<(), String> {
+    let path = out.join(name);
+    std::fs::write(&path, text).map_err(|e| format!("writing {}: {e}", path.display()))?;
+    files.push(path);
+    Ok(())
+}
+
+/// The line a reproduction prints when it is done.
+pub fn print_written(files: usize, out: &std::path::Path) {
+    eprintln!(
+        "wrote {files} files under {}; see {}",
+        out.display(),
+        out.join("report.md").display()
+    );
+}

@@ -223,12 +223,7 @@ fn regressor_check(
     Ok((w1, w2))
 }
 
-fn write(out: &Path, name: &str, text: &str, files: &mut Vec<PathBuf>) -> Result<(), String> {
-    let path = out.join(name);
-    std::fs::write(&path, text).map_err(|e| format!("writing {}: {e}", path.display()))?;
-    files.push(path);
-    Ok(())
-}
+use crate::write_output as write;
 
 fn write_csv(
     out: &Path,

@@ -20,7 +20,7 @@ pub mod experiment;
 pub mod plots;
 pub mod report;
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use experiment::{Experiment, Settings, ESTIMATORS};
 
@@ -92,12 +92,7 @@ pub struct Outcome {
     pub files: Vec<PathBuf>,
 }
 
-fn write(out: &Path, name: &str, text: &str, files: &mut Vec<PathBuf>) -> Result<(), String> {
-    let path = out.join(name);
-    std::fs::write(&path, text).map_err(|e| format!("writing {}: {e}", path.display()))?;
-    files.push(path);
-    Ok(())
-}
+use crate::write_output as write;
 
 fn list(x: impl IntoIterator<Item = f64>) -> serde_json::Value {
     serde_json::Value::Array(x.into_iter().map(serde_json::Value::from).collect())
@@ -167,11 +162,6 @@ pub fn reproduce(options: &Options) -> Result<Outcome, String> {
 pub fn run(args: &[String]) -> Result<(), String> {
     let options = Options::parse(args)?;
     let outcome = reproduce(&options)?;
-    eprintln!(
-        "wrote {} files under {}; see {}",
-        outcome.files.len(),
-        options.out.display(),
-        options.out.join("report.md").display()
-    );
+    crate::print_written(outcome.files.len(), &options.out);
     Ok(())
 }

@@ -29,7 +29,7 @@ pub mod report;
 pub mod runs;
 pub mod timing;
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use metrics::RunMetrics;
 use runs::{Run, Setup, RUN_NAMES, UNDAMPED_RUN};
@@ -123,12 +123,7 @@ impl Outcome {
     }
 }
 
-fn write(out: &Path, name: &str, text: &str, files: &mut Vec<PathBuf>) -> Result<(), String> {
-    let path = out.join(name);
-    std::fs::write(&path, text).map_err(|e| format!("writing {}: {e}", path.display()))?;
-    files.push(path);
-    Ok(())
-}
+use crate::write_output as write;
 
 fn cycle_times(runs: &[Run]) -> Result<CycleTimes, String> {
     let get = |name: &str| {
@@ -233,11 +228,6 @@ pub fn reproduce(options: &Options) -> Result<Outcome, String> {
 pub fn run(args: &[String]) -> Result<(), String> {
     let options = Options::parse(args)?;
     let outcome = reproduce(&options)?;
-    eprintln!(
-        "wrote {} files under {}; see {}",
-        outcome.files.len(),
-        options.out.display(),
-        options.out.join("report.md").display()
-    );
+    crate::print_written(outcome.files.len(), &options.out);
     Ok(())
 }

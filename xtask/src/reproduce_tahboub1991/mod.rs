@@ -34,7 +34,7 @@ pub mod svg;
 pub mod table;
 pub mod tasks;
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use runs::{paper_tolerance, Method, Tolerance};
 use table::{Row, Table3, TorqueAgreement};
@@ -132,21 +132,11 @@ pub struct Outcome {
 pub fn run(args: &[String]) -> Result<(), String> {
     let options = Options::parse(args)?;
     let outcome = reproduce(&options)?;
-    eprintln!(
-        "wrote {} files under {}; see {}",
-        outcome.files.len(),
-        options.out.display(),
-        options.out.join("report.md").display()
-    );
+    crate::print_written(outcome.files.len(), &options.out);
     Ok(())
 }
 
-fn write(out: &Path, name: &str, text: &str, files: &mut Vec<PathBuf>) -> Result<(), String> {
-    let path = out.join(name);
-    std::fs::write(&path, text).map_err(|e| format!("writing {}: {e}", path.display()))?;
-    files.push(path);
-    Ok(())
-}
+use crate::write_output as write;
 
 fn row(
     setup: &TaskSetup,
