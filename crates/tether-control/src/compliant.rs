@@ -22,7 +22,11 @@
 //!
 //! Joint friction ([`CompliantPlant::with_joint_friction`]): `τ_f = f_v q̇ + f_c sign(q̇)` per
 //! degree of freedom opposes the applied torque, `M q̈ + h = τ − τ_f + J_pᵀ F`. The Coulomb
-//! term is discontinuous at q̇ = 0: integrate such a plant with a sampled controller.
+//! term is discontinuous at q̇ = 0: integrate such a plant with a sampled controller. While a
+//! joint sticks (applied torque below f_c at a velocity reversal) the pure sign switches back
+//! and forth and an explicit integrator stalls on it; [`CompliantPlant::with_coulomb_band`]
+//! replaces sign(q̇) by `sat(q̇ / v_s)`, the sign outside |q̇| < v_s and linear inside, which
+//! makes the sticking phase stiff but smooth.
 //!
 //! # Errors
 //! [`ControlError::InvalidOption`] for negative or non-finite stiffness or damping; model
@@ -65,6 +69,7 @@ pub struct CompliantPlant {
     second: Option<SecondContact>,
     viscous: Vec<f64>,
     coulomb: Vec<f64>,
+    coulomb_band: f64,
 }
 
 /// The second contact point of [`CompliantPlant::with_second_contact`].
@@ -149,6 +154,7 @@ impl CompliantPlant {
             second: None,
             viscous: vec![0.0; nv],
             coulomb: vec![0.0; nv],
+            coulomb_band: 0.0,
             model,
         })
     }
@@ -197,6 +203,36 @@ impl CompliantPlant {
         self.viscous.copy_from_slice(viscous);
         self.coulomb.copy_from_slice(coulomb);
         Ok(self)
+    }
+
+    /// The same plant with the Coulomb term `f_c sat(q̇ / v_s)` instead of `f_c sign(q̇)`
+    /// (module documentation).
+    ///
+    /// # Errors
+    /// [`ControlError::InvalidOption`] unless v_s is finite and > 0.
+    pub fn with_coulomb_band(mut self, band: f64) -> Result<Self, ControlError> {
+        if !(band.is_finite() && band > 0.0) {
+            return Err(ControlError::InvalidOption {
+                name: "Coulomb band",
+                value: band,
+                reason: "must be finite and > 0",
+            });
+        }
+        self.coulomb_band = band;
+        Ok(self)
+    }
+
+    /// sign(q̇), or sat(q̇ / v_s) with a Coulomb band.
+    fn coulomb_direction(&self, v: f64) -> f64 {
+        if self.coulomb_band > 0.0 {
+            (v / self.coulomb_band).clamp(-1.0, 1.0)
+        } else if v > 0.0 {
+            1.0
+        } else if v < 0.0 {
+            -1.0
+        } else {
+            0.0
+        }
     }
 
     /// Both contact forces at `(q, v)` into `out.wrench` and `out.lambda`.
@@ -284,14 +320,8 @@ impl Plant for CompliantPlant {
         self.limits.saturate(out.tau.as_mut_slice());
         // The Jacobian is the one contact_force just evaluated at q.
         for j in 0..n {
-            let sign = if v[j] > 0.0 {
-                1.0
-            } else if v[j] < 0.0 {
-                -1.0
-            } else {
-                0.0
-            };
-            let mut s = out.tau[j] - self.viscous[j] * v[j] - self.coulomb[j] * sign;
+            let direction = self.coulomb_direction(v[j]);
+            let mut s = out.tau[j] - self.coulomb[j] * direction - self.viscous[j] * v[j];
             for i in 0..3 {
                 s += self.jacobian[(i, j)] * force[i];
             }

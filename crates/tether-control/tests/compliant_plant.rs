@@ -48,6 +48,34 @@ fn joint_friction_opposes_the_applied_torque() {
 }
 
 #[test]
+fn a_coulomb_band_makes_the_friction_linear_near_zero_velocity() {
+    // sat(q̇ / v_s) with v_s = 0.01 rad/s: q̇ = 0.005 gives half of f_c, −0.5 the full −f_c.
+    let model = support::model("planar3.urdf");
+    let (fv, fc) = ([0.0; 3], [1.0, 0.8, 0.6]);
+    let mut plant = CompliantPlant::new(model.clone(), "tip", far_floor())
+        .unwrap()
+        .with_joint_friction(&fv, &fc)
+        .unwrap()
+        .with_coulomb_band(0.01)
+        .unwrap();
+    let (q, v, tau) = ([0.3, -0.4, 0.5], [0.005, -0.5, 0.0], [2.0, -1.0, 0.5]);
+    let mut out = PlantOutput::new(3, 0);
+    plant.dynamics(0.0, &q, &v, &tau, None, &mut out).unwrap();
+    let effective = [tau[0] - 0.5 * fc[0], tau[1] + fc[1], tau[2]];
+    let mut data = Data::new(&model);
+    let expected = aba(&model, &mut data, &q, &v, &effective).unwrap();
+    assert!((&out.vdot - expected).amax() < 1e-12);
+    for band in [0.0, -1.0, f64::NAN] {
+        assert!(matches!(
+            CompliantPlant::new(model.clone(), "tip", far_floor())
+                .unwrap()
+                .with_coulomb_band(band),
+            Err(ControlError::InvalidOption { .. })
+        ));
+    }
+}
+
+#[test]
 fn the_second_contact_force_is_reported_as_multiplier_rows() {
     let model = support::model("planar3.urdf");
     let q = [0.3, -0.4, 0.5];

@@ -7,10 +7,9 @@ use std::sync::Arc;
 
 use nalgebra::{DMatrix, DVector, Isometry3};
 use tether_control::{
-    ClosedLoop, CompliantPlant, ControlError, JointComputedTorque, JointReference, Plant,
-    PlantOutput, Sampling, SimulationLog, SimulationOptions, SplitMix64, SpringDamperSurface,
+    ClosedLoop, CompliantPlant, JointComputedTorque, JointReference, Sampling, SimulationLog,
+    SimulationOptions, SplitMix64, SpringDamperSurface,
 };
-use tether_dae::SolverStats;
 use tether_estimation::{
     consistency_margin, excitation_condition, optimise_excitation, BaseOptions, BaseParameters,
     ConsistentOptions, ExcitationOptions, ExcitationResult, FourierTrajectory, FrictionTerms,
@@ -36,7 +35,7 @@ pub struct Settings {
     /// Controller and logging rate (Hz).
     pub rate_hz: f64,
     /// Coulomb friction of the plant is `f_c sat(q̇ / v_s)` with this v_s (rad/s; module
-    /// [`CoulombPlant`]).
+    /// [`plant`]).
     pub coulomb_band: f64,
     /// Computed-torque gains.
     pub kp: [f64; 6],
@@ -137,112 +136,22 @@ impl JointReference for Reference {
     }
 }
 
-/// The plant: `CompliantPlant` with its viscous joint friction
-/// (`CompliantPlant::with_joint_friction(f_v, 0)`) and a Coulomb term `f_c sat(q̇ / v_s)`
-/// applied here, a pure sign outside the band |q̇| < v_s and linear inside it. The pure sign of
-/// `with_joint_friction` makes the right-hand side switch back and forth while a joint sticks
-/// (applied torque below f_c at a velocity reversal) and Dormand–Prince stalls on it; the
-/// band turns the sticking phase into a stiff but smooth one. The applied torque reported is
-/// the controller's (friction is inside the plant, as with `with_joint_friction`).
-#[derive(Debug)]
-pub struct CoulombPlant {
-    inner: CompliantPlant,
-    coulomb: Vec<f64>,
-    band: f64,
-    reduced: Vec<f64>,
-}
-
-impl CoulombPlant {
-    /// The plant of the settings on `model`.
-    ///
-    /// # Errors
-    /// The plant's errors; a band that is not finite and > 0.
-    pub fn new(model: &Arc<Model>, s: &Settings) -> Result<Self, String> {
-        if !(s.coulomb_band.is_finite() && s.coulomb_band > 0.0) {
-            return Err(format!(
-                "Coulomb band {}: must be finite and > 0",
-                s.coulomb_band
-            ));
-        }
-        if s.coulomb.iter().any(|c| !(c.is_finite() && *c >= 0.0)) {
-            return Err("Coulomb friction must be finite and >= 0".into());
-        }
-        let far = SpringDamperSurface {
-            world_from_surface: Isometry3::translation(0.0, 0.0, -10.0),
-            stiffness: 1e4,
-            damping: 10.0,
-        };
-        let inner = CompliantPlant::new(Arc::clone(model), "tool", far)
-            .and_then(|p| p.with_joint_friction(&s.viscous, &[0.0; 6]))
-            .map_err(err)?;
-        Ok(Self {
-            inner,
-            coulomb: s.coulomb.to_vec(),
-            band: s.coulomb_band,
-            reduced: vec![0.0; 6],
-        })
-    }
-}
-
-impl Plant for CoulombPlant {
-    fn nv(&self) -> usize {
-        self.inner.nv()
-    }
-    fn multipliers(&self) -> usize {
-        self.inner.multipliers()
-    }
-    fn multiplier_names(&self) -> &[String] {
-        self.inner.multiplier_names()
-    }
-    fn joint_names(&self) -> Vec<String> {
-        self.inner.joint_names()
-    }
-    fn dynamics(
-        &mut self,
-        t: f64,
-        q: &[f64],
-        v: &[f64],
-        tau0: &[f64],
-        feedthrough: Option<&[f64]>,
-        out: &mut PlantOutput,
-    ) -> Result<(), ControlError> {
-        if tau0.len() != self.reduced.len() || v.len() != self.reduced.len() {
-            return Err(ControlError::InvalidOption {
-                name: "tau / v length",
-                value: tau0.len() as f64,
-                reason: "must equal nv",
-            });
-        }
-        for j in 0..self.reduced.len() {
-            let s = (v[j] / self.band).clamp(-1.0, 1.0);
-            self.reduced[j] = tau0[j] - self.coulomb[j] * s;
-        }
-        self.inner
-            .dynamics(t, q, v, &self.reduced, feedthrough, out)?;
-        out.tau.as_mut_slice().copy_from_slice(tau0);
-        Ok(())
-    }
-    fn contact_measurement(
-        &mut self,
-        t: f64,
-        q: &[f64],
-        v: &[f64],
-        out: &mut PlantOutput,
-    ) -> Result<bool, ControlError> {
-        self.inner.contact_measurement(t, q, v, out)
-    }
-    fn project(
-        &mut self,
-        t: f64,
-        q: &mut [f64],
-        v: &mut [f64],
-        stats: &mut SolverStats,
-    ) -> Result<(), ControlError> {
-        self.inner.project(t, q, v, stats)
-    }
-    fn check_contact(&self, t: f64, lambda: &[f64]) -> Result<(), ControlError> {
-        self.inner.check_contact(t, lambda)
-    }
+/// The plant: `CompliantPlant` (surface 10 m below the base, never touched) with viscous joint
+/// friction and the Coulomb term `f_c sat(q̇ / v_s)` (`with_coulomb_band`: the pure sign makes
+/// Dormand–Prince stall while a joint sticks at a velocity reversal).
+///
+/// # Errors
+/// The plant's errors.
+pub fn plant(model: &Arc<Model>, s: &Settings) -> Result<CompliantPlant, String> {
+    let far = SpringDamperSurface {
+        world_from_surface: Isometry3::translation(0.0, 0.0, -10.0),
+        stiffness: 1e4,
+        damping: 10.0,
+    };
+    CompliantPlant::new(Arc::clone(model), "tool", far)
+        .and_then(|p| p.with_joint_friction(&s.viscous, &s.coulomb))
+        .and_then(|p| p.with_coulomb_band(s.coulomb_band))
+        .map_err(err)
 }
 
 /// One closed-loop run and its measurement.
@@ -405,7 +314,7 @@ fn simulate(
     noise_seed: u64,
 ) -> Result<Run, String> {
     let traj = excitation.trajectory.clone();
-    let plant = CoulombPlant::new(model, s)?;
+    let plant = plant(model, s)?;
     let controller =
         JointComputedTorque::new(Arc::clone(model), &s.kp, &s.kd, Reference(traj.clone()))
             .map_err(err)?;
