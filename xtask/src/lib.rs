@@ -59,3 +59,14 @@ pub fn print_written(files: usize, out: &std::path::Path) {
         out.join("report.md").display()
     );
 }
+
+/// The folder after `--out`: present, not empty and not another option.
+///
+/// # Errors
+/// "--out needs a folder".
+pub fn out_folder(value: Option<&String>) -> Result<std::path::PathBuf, String> {
+    match value {
+        Some(dir) if !dir.is_empty() && !dir.starts_with("--") => Ok(std::path::PathBuf::from(dir)),
+        _ => Err("--out needs a folder".to_string()),
+    }
+}

@@ -71,11 +71,8 @@ fn gains(model: &Model, gamma: f64) -> AdaptationGains {
     }
 }
 
-fn adaptive(
-    model: &Arc<Model>,
-    file: &TaskFile,
-    gamma: f64,
-) -> AdaptiveAhicController<CartesianQuintic> {
+/// The AHIC of the wall task file on the nominal model, W_e = 1, W_v = 1e−6.
+fn wall_ahic(model: &Arc<Model>, file: &TaskFile) -> AhicController<CartesianQuintic> {
     AhicController::from_task_file(
         Arc::clone(model),
         file,
@@ -84,8 +81,23 @@ fn adaptive(
         &[1e-6; 3],
     )
     .unwrap()
-    .adaptive(gains(model, gamma))
-    .unwrap()
+}
+
+/// The largest increase of V between consecutive samples.
+fn largest_increase(v: &[f64]) -> f64 {
+    v.windows(2)
+        .map(|w| w[1] - w[0])
+        .fold(f64::NEG_INFINITY, f64::max)
+}
+
+fn adaptive(
+    model: &Arc<Model>,
+    file: &TaskFile,
+    gamma: f64,
+) -> AdaptiveAhicController<CartesianQuintic> {
+    wall_ahic(model, file)
+        .adaptive(gains(model, gamma))
+        .unwrap()
 }
 
 fn plant(truth: &Arc<Model>, file: &TaskFile) -> CompliantPlant {
@@ -194,10 +206,7 @@ fn with_exact_force_measurement_the_lyapunov_function_never_increases_and_the_er
     let log = sim.run(&Q0, &[0.0; 3]).map_err(|f| f.error).unwrap();
     // P4.3.17–4.3.20: V̇ = −sᵀ K_D s ≤ 0 along the closed loop.
     let v = lyapunov(&log, &truth, offsets, GAMMA, false);
-    let worst = v
-        .windows(2)
-        .map(|w| w[1] - w[0])
-        .fold(f64::NEG_INFINITY, f64::max);
+    let worst = largest_increase(&v);
     println!(
         "V(0) = {:e}, V(end) = {:e}, largest increase between samples {worst:e} ({:e} of V(0))",
         v[0],
@@ -229,16 +238,9 @@ fn adapted_friction_keeps_the_lyapunov_function_non_increasing() {
     let model = planar3();
     let truth = heavier(&model);
     let file = task();
-    let ctrl = AhicController::from_task_file(
-        Arc::clone(&model),
-        &file,
-        &start_pose(&model),
-        Vector6::repeat(1.0),
-        &[1e-6; 3],
-    )
-    .unwrap()
-    .adaptive(gains_with_friction(&model, GAMMA))
-    .unwrap();
+    let ctrl = wall_ahic(&model, &file)
+        .adaptive(gains_with_friction(&model, GAMMA))
+        .unwrap();
     assert_eq!(ctrl.parameter_count(), 36);
     let offsets = (ctrl.reference_velocity_offset(), ctrl.parameter_offset());
     let options = SimulationOptions {
@@ -248,10 +250,7 @@ fn adapted_friction_keeps_the_lyapunov_function_non_increasing() {
     let mut sim = ClosedLoop::new(plant(&truth, &file), ctrl, options).unwrap();
     let log = sim.run(&Q0, &[0.0; 3]).map_err(|f| f.error).unwrap();
     let v = lyapunov(&log, &truth, offsets, GAMMA, true);
-    let worst = v
-        .windows(2)
-        .map(|w| w[1] - w[0])
-        .fold(f64::NEG_INFINITY, f64::max);
+    let worst = largest_increase(&v);
     println!(
         "with friction: V(0) = {:e}, V(4 s) = {:e}, largest increase {worst:e} ({:e} of V(0))",
         v[0],
@@ -331,14 +330,7 @@ fn the_non_adaptive_ahic_on_the_same_model_keeps_an_error_the_adaptive_law_remov
     let model = planar3();
     let truth = heavier(&model);
     let file = task();
-    let ahic = AhicController::from_task_file(
-        Arc::clone(&model),
-        &file,
-        &start_pose(&model),
-        Vector6::repeat(1.0),
-        &[1e-6; 3],
-    )
-    .unwrap();
+    let ahic = wall_ahic(&model, &file);
     let mut sim = ClosedLoop::new(
         plant(&truth, &file),
         ahic,
@@ -421,16 +413,7 @@ fn an_adaptive_cycle_allocates_nothing() {
 fn bad_adaptation_gains_are_typed_errors() {
     let model = planar3();
     let file = task();
-    let base = || {
-        AhicController::from_task_file(
-            Arc::clone(&model),
-            &file,
-            &start_pose(&model),
-            Vector6::repeat(1.0),
-            &[1e-6; 3],
-        )
-        .unwrap()
-    };
+    let base = || wall_ahic(&model, &file);
     let good = gains(&model, GAMMA);
     let cases: Vec<(AdaptationGains, &str)> = vec![
         (

@@ -64,12 +64,7 @@ impl Options {
             match a.as_str() {
                 "reproduce" | "identification" => {}
                 "--quick" => o.quick = true,
-                "--out" => match it.next() {
-                    Some(dir) if !dir.is_empty() && !dir.starts_with("--") => {
-                        o.out = PathBuf::from(dir);
-                    }
-                    _ => return Err("--out needs a folder".to_string()),
-                },
+                "--out" => o.out = crate::out_folder(it.next())?,
                 other => {
                     return Err(format!(
                         "unknown option `{other}` for reproduce identification (options: --out DIR, --quick)"

@@ -70,12 +70,7 @@ impl Options {
         while let Some(a) = it.next() {
             match a.as_str() {
                 "reproduce" | "shadpey2005" => {}
-                "--out" => match it.next() {
-                    Some(dir) if !dir.is_empty() && !dir.starts_with("--") => {
-                        o.out = PathBuf::from(dir);
-                    }
-                    _ => return Err("--out needs a folder".to_string()),
-                },
+                "--out" => o.out = crate::out_folder(it.next())?,
                 other => {
                     return Err(format!(
                         "unknown option `{other}` for reproduce shadpey2005 (options: --out DIR)"

@@ -265,13 +265,7 @@ impl<R: CartesianReference> AdaptiveAhicController<R> {
         let (delta, delta_dot) = (&x[0..6], &x[6..12]);
         let qd_r = &x[ACT..ACT + nv];
         let a_hat = &x[ACT + nv..];
-        let (e_d, v, vd, ad) = (
-            st.in_c(&st.error),
-            st.in_c(&st.twist),
-            st.in_c(&st.twist_desired),
-            st.in_c(&st.accel_desired),
-        );
-        let f = st.in_c(&st.force);
+        let [e_d, v, vd, ad, f] = st.all_in_c();
         // J_e q̇_r in {C}.
         let jac = self.ahic.jacobian();
         let mut jqr = Vector6::zeros();

@@ -129,6 +129,17 @@ impl ToolState {
     pub fn in_c(&self, x: &Vector6<f64>) -> Vector6<f64> {
         self.r6.transpose() * x
     }
+
+    /// Pose error, twist, desired twist, desired acceleration and force F, in {C} axes.
+    pub fn all_in_c(&self) -> [Vector6<f64>; 5] {
+        [
+            self.in_c(&self.error),
+            self.in_c(&self.twist),
+            self.in_c(&self.twist_desired),
+            self.in_c(&self.accel_desired),
+            self.in_c(&self.force),
+        ]
+    }
 }
 
 /// The AHIC controller with damped least-squares redundancy resolution (module docs).
@@ -448,13 +459,8 @@ impl<R: CartesianReference> AhicController<R> {
         let force_axis = seg.selection.force_flags();
         let imp = &seg.impedance;
         // In {C}: every matrix of the law is diagonal there.
-        let (e, v, vd, ad) = (
-            s.in_c(&s.error),
-            s.in_c(&s.twist),
-            s.in_c(&s.twist_desired),
-            s.in_c(&s.accel_desired),
-        );
-        let (f, fd) = (s.in_c(&s.force), seg.wrench);
+        let [e, v, vd, ad, f] = s.all_in_c();
+        let fd = seg.wrench;
         let mut target = Vector6::zeros();
         for k in 0..6 {
             target[k] = if force_axis[k] {
